@@ -1,0 +1,73 @@
+cmake_minimum_required(VERSION 3.23)  # FILE_SET HEADERS
+project(lego VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Header-only C++17 toolkit for data-driven robot kinematic design")
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+
+add_library(lego INTERFACE)
+add_library(lego::lego ALIAS lego)
+target_compile_features(lego INTERFACE cxx_std_17)
+target_link_libraries(lego INTERFACE Eigen3::Eigen)
+file(GLOB_RECURSE LEGO_HEADERS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/include/lego/*.hpp)
+target_sources(lego INTERFACE
+  FILE_SET HEADERS BASE_DIRS ${PROJECT_SOURCE_DIR}/include FILES ${LEGO_HEADERS})
+# Every header compiles on its own (target all_verify_interface_header_sets).
+set_target_properties(lego PROPERTIES VERIFY_INTERFACE_HEADER_SETS ON)
+
+option(LEGO_BUILD_TESTS "Build lego's tests" ${PROJECT_IS_TOP_LEVEL})
+option(LEGO_BUILD_BENCHMARKS "Build lego's benchmarks (Google Benchmark)" ${PROJECT_IS_TOP_LEVEL})
+option(LEGO_BUILD_EXAMPLES "Build lego's examples" ${PROJECT_IS_TOP_LEVEL})
+option(LEGO_INSTALL "Generate lego's install rules" ${PROJECT_IS_TOP_LEVEL})
+option(LEGO_BUILD_FUZZERS "Build libFuzzer targets (clang only)" OFF)
+
+# Where the project's real inputs live (robot files, BVH motions, reference tables); optional.
+set(LEGO_SHARED_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH
+    "The shared data folder (robots/, motions/, reference/); tests that need it skip without it")
+
+if(PROJECT_IS_TOP_LEVEL)
+  # Peers that tests and benchmarks compare against: always optional.
+  find_package(mujoco QUIET)
+  if(TARGET mujoco::mujoco)
+    # Debian's libmujoco-dev 2.2.2 lists /usr/include/libqhull_r, which it does not ship: drop
+    # include directories that do not exist so the imported target is usable.
+    get_target_property(_mj_inc mujoco::mujoco INTERFACE_INCLUDE_DIRECTORIES)
+    set(_mj_keep)
+    foreach(_d IN LISTS _mj_inc)
+      if(EXISTS "${_d}")
+        list(APPEND _mj_keep "${_d}")
+      endif()
+    endforeach()
+    set_target_properties(mujoco::mujoco PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${_mj_keep}")
+  endif()
+  find_package(orocos_kdl QUIET)
+  find_package(Python3 COMPONENTS Interpreter QUIET)
+endif()
+
+if(LEGO_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(LEGO_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()
+if(LEGO_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()
+if(LEGO_BUILD_FUZZERS)
+  add_subdirectory(tests/fuzz)
+endif()
+
+if(LEGO_INSTALL)
+  include(GNUInstallDirs)
+  include(CMakePackageConfigHelpers)
+  install(TARGETS lego EXPORT legoTargets FILE_SET HEADERS)
+  install(EXPORT legoTargets NAMESPACE lego::
+          DESTINATION ${CMAKE_INSTALL_DATADIR}/cmake/lego)
+  configure_package_config_file(cmake/legoConfig.cmake.in
+    ${PROJECT_BINARY_DIR}/legoConfig.cmake
+    INSTALL_DESTINATION ${CMAKE_INSTALL_DATADIR}/cmake/lego)
+  write_basic_package_version_file(${PROJECT_BINARY_DIR}/legoConfigVersion.cmake
+    COMPATIBILITY SameMinorVersion ARCH_INDEPENDENT)
+  install(FILES ${PROJECT_BINARY_DIR}/legoConfig.cmake ${PROJECT_BINARY_DIR}/legoConfigVersion.cmake
+          DESTINATION ${CMAKE_INSTALL_DATADIR}/cmake/lego)
+endif()

@@ -1,0 +1,25 @@
+find_package(benchmark REQUIRED)
+
+# lego_add_benchmark(NAME [LIBS target...] [DEFINES def...]): benchmarks/NAME.cpp with Google Benchmark.
+function(lego_add_benchmark name)
+  cmake_parse_arguments(B "" "" "LIBS;DEFINES" ${ARGN})
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE lego::lego benchmark::benchmark ${B_LIBS})
+  target_compile_definitions(${name} PRIVATE LEGO_SHARED_DATA_DIR="${LEGO_SHARED_DATA_DIR}"
+    LEGO_SOURCE_DIR="${PROJECT_SOURCE_DIR}" ${B_DEFINES})
+endfunction()
+
+set(peer_libs)
+set(peer_defs)
+if(TARGET mujoco::mujoco)
+  list(APPEND peer_libs mujoco::mujoco)
+  list(APPEND peer_defs LEGO_HAVE_MUJOCO=1)
+endif()
+if(orocos_kdl_FOUND)
+  list(APPEND peer_libs ${orocos_kdl_LIBRARIES})
+  list(APPEND peer_defs LEGO_HAVE_KDL=1)
+endif()
+lego_add_benchmark(bench_kinematics LIBS ${peer_libs} DEFINES ${peer_defs})
+if(orocos_kdl_FOUND)
+  target_include_directories(bench_kinematics PRIVATE ${orocos_kdl_INCLUDE_DIRS})
+endif()

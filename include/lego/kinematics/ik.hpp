@@ -1,0 +1,247 @@
+#pragma once
+// Damped-least-squares inverse kinematics for several weighted point targets at once, within joint
+// limits: the retargeting case (shoulders, elbows, wrists of both arms).
+//
+// Each iteration solves (H + λ² I) dq = g with H = Σ wᵢ Jᵢᵀ Jᵢ and g = Σ wᵢ Jᵢᵀ eᵢ, as a box-constrained
+// step: joints whose step would cross a limit are pinned at that limit and the step is re-solved for
+// the others (so the step saturates at the limits instead of being clamped afterwards). Steps are
+// scaled so no joint moves more than max_step; λ² adapts as in Levenberg–Marquardt (smaller after a
+// step that lowers the cost, larger after one that does not). The best iterate is returned.
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "lego/kinematics/fk.hpp"
+
+namespace lego::kinematics {
+
+// A world position that the origin of frame `frame` should reach, with a weight ≥ 0.
+template <class Scalar>
+struct IkTargetTpl {
+  int frame = -1;
+  Vector3<Scalar> position = Vector3<Scalar>::Zero();
+  Scalar weight = 1;
+};
+
+template <class Scalar>
+struct IkOptionsTpl {
+  int max_iterations = 100;
+  // Converged when every target is within this distance (model length units).
+  Scalar tolerance = Scalar(1e-6);
+  // Initial λ² (squared length units); adapted within [min_damping, max_damping].
+  Scalar damping = Scalar(1e-2);
+  Scalar min_damping = Scalar(1e-12);
+  Scalar max_damping = Scalar(1e6);
+  // Largest |dq_i| of one step (rad for revolute, length for prismatic joints).
+  Scalar max_step = Scalar(10) * ScalarTraits<Scalar>::pi() / Scalar(180);
+  // The search stops when a step changes the cost by less than this fraction of the cost.
+  Scalar min_relative_improvement = Scalar(1e3) * ScalarTraits<Scalar>::epsilon();
+};
+
+enum class IkStatus : unsigned char {
+  converged,        // every target within tolerance
+  max_iterations,   // still improving when the iteration budget ran out
+  stalled_at_limits,  // no further progress, with joint limits blocking the descent direction
+  unreachable,      // no further progress away from the limits: a local minimum (target out of reach)
+};
+
+template <class Scalar>
+struct IkResultTpl {
+  IkStatus status = IkStatus::max_iterations;
+  int iterations = 0;
+  Scalar max_error = 0;  // largest target distance at the returned configuration
+  Scalar cost = 0;       // Σ wᵢ |eᵢ|² / 2 at the returned configuration
+};
+
+namespace detail {
+
+// Cost and gradient terms of the targets after fk(); returns (cost, max distance).
+template <class S>
+std::pair<S, S> ik_cost(const DataTpl<S>& data, const IkTargetTpl<S>* targets, int num_targets) {
+  S cost = 0, max_error = 0;
+  for (int i = 0; i < num_targets; ++i) {
+    const S d = (targets[i].position - data.frame_pose[targets[i].frame].p).norm();
+    cost += targets[i].weight * d * d / S(2);
+    max_error = std::max(max_error, d);
+  }
+  return {cost, max_error};
+}
+
+template <class S>
+void ik_normal_equations(const ModelTpl<S>& model, DataTpl<S>& data, const IkTargetTpl<S>* targets, int num_targets) {
+  auto& w = data.ik;
+  w.H.setZero();
+  w.g.setZero();
+  for (int i = 0; i < num_targets; ++i) {
+    const IkTargetTpl<S>& t = targets[i];
+    frame_point_jacobian(model, data, t.frame, w.J);
+    const Vector3<S> e = t.position - data.frame_pose[t.frame].p;
+    // Only the target's path has non-zero columns: accumulate over it.
+    const int carrier = model.frame(t.frame).joint;
+    if (carrier < 0) continue;
+    const auto [first, last] = model.path(carrier);
+    for (const int* a = first; a != last; ++a) {
+      w.g[*a] += t.weight * w.J.col(*a).dot(e);
+      for (const int* b = first; b != last; ++b) w.H(*a, *b) += t.weight * w.J.col(*a).dot(w.J.col(*b));
+    }
+  }
+}
+
+// The damped step into w.dq for the current w.q, within the joint limits: the box-constrained
+// quadratic min ½ dqᵀ(H + λ²I)dq - gᵀdq over q + dq ∈ [lower, upper], by a primal active set
+// (pin joints whose step crosses a limit; release pinned joints whose multiplier has the wrong
+// sign). Returns false if the solve failed.
+template <class S>
+bool ik_constrained_step(const ModelTpl<S>& model, typename DataTpl<S>::IkScratch& w, S lambda2) {
+  const int n = model.num_joints();
+  std::fill(w.clamped.begin(), w.clamped.end(), char(0));  // 0 free, +1 pinned at upper, -1 at lower
+  for (int pass = 0; pass <= 2 * n + 1; ++pass) {
+    w.A = w.H;
+    w.A.diagonal().array() += lambda2;
+    w.rhs = w.g;
+    for (int j = 0; j < n; ++j) {
+      if (!w.clamped[j]) continue;
+      // Pinned: dq_j is fixed; move its column to the right-hand side and decouple the row.
+      w.rhs.noalias() -= w.A.col(j) * w.dq[j];
+      w.A.row(j).setZero();
+      w.A.col(j).setZero();
+      w.A(j, j) = S(1);
+      w.rhs[j] = w.dq[j];
+    }
+    w.llt.compute(w.A);
+    if (w.llt.info() != Eigen::Success) return false;
+    w.llt.solveInPlace(w.rhs);  // pinned rows solve to their fixed values
+    if (!w.rhs.allFinite()) return false;
+    w.dq = w.rhs;
+    bool changed = false;
+    for (int j = 0; j < n; ++j) {
+      const JointTpl<S>& J = model.joint(j);
+      if (!J.limited) continue;
+      if (w.clamped[j]) {
+        // Gradient of the quadratic along j: positive at the upper bound (or negative at the lower)
+        // means moving back inside lowers it, so the pin was wrong.
+        const S r = w.H.row(j).dot(w.dq) + lambda2 * w.dq[j] - w.g[j];
+        if ((w.clamped[j] > 0 && r > S(0)) || (w.clamped[j] < 0 && r < S(0))) {
+          w.clamped[j] = 0;
+          changed = true;
+        }
+        continue;
+      }
+      const S next = w.q[j] + w.dq[j];
+      if (next > J.upper) {
+        w.dq[j] = J.upper - w.q[j];
+        w.clamped[j] = 1;
+        changed = true;
+      } else if (next < J.lower) {
+        w.dq[j] = J.lower - w.q[j];
+        w.clamped[j] = -1;
+        changed = true;
+      }
+    }
+    if (!changed) return true;
+  }
+  // No fixed point within the pass budget: keep the last feasible step.
+  for (int j = 0; j < n; ++j) {
+    const JointTpl<S>& J = model.joint(j);
+    if (J.limited) w.dq[j] = std::clamp(w.q[j] + w.dq[j], J.lower, J.upper) - w.q[j];
+  }
+  return true;
+}
+
+// Whether some limited joint sits at a limit while the cost gradient pushes it outwards.
+template <class S>
+bool ik_blocked_by_limits(const ModelTpl<S>& model, const typename DataTpl<S>::IkScratch& w) {
+  const S slack = ScalarTraits<S>::dummy_precision();
+  for (int j = 0; j < model.num_joints(); ++j) {
+    const JointTpl<S>& J = model.joint(j);
+    if (!J.limited) continue;
+    // g is the descent direction of the cost (Jᵀ e).
+    if ((w.q[j] >= J.upper - slack && w.g[j] > S(0)) || (w.q[j] <= J.lower + slack && w.g[j] < S(0))) return true;
+  }
+  return false;
+}
+
+}  // namespace detail
+
+// Moves q (warm start, clamped into the limits first) towards the targets and leaves the best iterate
+// in q, with fk() evaluated there in data. Never produces a non-finite q. Throws InvalidArgument on a
+// wrong-sized or non-finite q, a bad frame index, or a non-finite target or weight.
+template <class S, class D>
+IkResultTpl<S> ik(const ModelTpl<S>& model, DataTpl<S>& data, const std::vector<IkTargetTpl<S>>& targets,
+                  const Eigen::MatrixBase<D>& q_inout, const IkOptionsTpl<S>& options = {}) {
+  auto& q_out = const_cast<Eigen::MatrixBase<D>&>(q_inout);
+  detail::check_configuration(model, q_out);
+  for (const IkTargetTpl<S>& t : targets) {
+    if (t.frame < 0 || t.frame >= model.num_frames()) throw InvalidArgument("ik: target frame index out of range");
+    if (!t.position.allFinite() || !std::isfinite(t.weight) || t.weight < S(0))
+      throw InvalidArgument("ik: target position and weight must be finite, weight >= 0");
+  }
+  const int n = model.num_joints();
+  const int m = int(targets.size());
+  auto& w = data.ik;
+  for (int j = 0; j < n; ++j) {
+    const JointTpl<S>& J = model.joint(j);
+    w.q[j] = J.limited ? std::clamp(S(q_out[j]), J.lower, J.upper) : S(q_out[j]);
+  }
+
+  IkResultTpl<S> result;
+  fk(model, data, w.q);
+  auto [cost, max_error] = detail::ik_cost(data, targets.data(), m);
+  S lambda2 = std::clamp(options.damping, options.min_damping, options.max_damping);
+  bool need_equations = true;
+  result.status = IkStatus::max_iterations;
+  int it = 0;
+  for (; it < options.max_iterations && max_error > options.tolerance; ++it) {
+    if (need_equations) detail::ik_normal_equations(model, data, targets.data(), m);
+    if (!detail::ik_constrained_step(model, w, lambda2)) {
+      lambda2 = std::min(lambda2 * S(10), options.max_damping);
+      need_equations = false;
+      continue;
+    }
+    // Keep each step within max_step: scaling keeps q inside the box, since q and q + dq are.
+    const S largest = w.dq.cwiseAbs().maxCoeff();
+    if (largest > options.max_step) w.dq *= options.max_step / largest;
+    if (largest <= ScalarTraits<S>::epsilon() * (S(1) + w.q.cwiseAbs().maxCoeff())) {
+      result.status = detail::ik_blocked_by_limits(model, w) ? IkStatus::stalled_at_limits : IkStatus::unreachable;
+      break;
+    }
+    w.q_trial = w.q + w.dq;
+    fk(model, data, w.q_trial);
+    const auto [trial_cost, trial_error] = detail::ik_cost(data, targets.data(), m);
+    if (trial_cost < cost) {
+      const bool tiny = cost - trial_cost <= options.min_relative_improvement * cost;
+      w.q = w.q_trial;
+      cost = trial_cost;
+      max_error = trial_error;
+      lambda2 = std::max(lambda2 / S(3), options.min_damping);
+      need_equations = true;
+      if (tiny && max_error > options.tolerance) {
+        detail::ik_normal_equations(model, data, targets.data(), m);
+        result.status = detail::ik_blocked_by_limits(model, w) ? IkStatus::stalled_at_limits : IkStatus::unreachable;
+        ++it;
+        break;
+      }
+    } else {
+      lambda2 = std::min(lambda2 * S(4), options.max_damping);
+      need_equations = false;
+      if (lambda2 >= options.max_damping) {
+        result.status = detail::ik_blocked_by_limits(model, w) ? IkStatus::stalled_at_limits : IkStatus::unreachable;
+        ++it;
+        break;
+      }
+    }
+  }
+  if (max_error <= options.tolerance) result.status = IkStatus::converged;
+  q_out = w.q.template cast<typename D::Scalar>();
+  fk(model, data, w.q);
+  result.iterations = it;
+  result.max_error = max_error;
+  result.cost = cost;
+  return result;
+}
+
+using IkTarget = IkTargetTpl<double>;
+using IkOptions = IkOptionsTpl<double>;
+using IkResult = IkResultTpl<double>;
+
+}  // namespace lego::kinematics

@@ -1,0 +1,139 @@
+#pragma once
+// An immutable kinematic tree of 1-DoF screw joints, in the space-frame product-of-exponentials form.
+//
+// Every joint is given by its world-frame axis and anchor at the reference configuration q = ref
+// (so the reference configuration is the zero of every joint's displacement θ = q - ref). Frames
+// (bodies, sites, points of interest) are attached to the last joint on their path from the base.
+#include <cmath>
+#include <limits>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "lego/core/error.hpp"
+#include "lego/core/scalar.hpp"
+#include "lego/lie/se3.hpp"
+
+namespace lego::kinematics {
+
+enum class JointType : unsigned char { revolute, prismatic };
+
+template <class Scalar>
+struct JointTpl {
+  std::string name;
+  JointType type = JointType::revolute;
+  int parent = -1;                               // parent joint, -1 = the fixed base
+  Vector3<Scalar> axis = Vector3<Scalar>::UnitZ();  // unit, world frame, at the reference configuration
+  Vector3<Scalar> anchor = Vector3<Scalar>::Zero();  // a point on the axis, world frame, reference configuration
+  Scalar reference = 0;                          // q at which axis and anchor are given (MJCF `ref`)
+  bool limited = false;                          // whether [lower, upper] binds
+  Scalar lower = -ScalarTraits<Scalar>::infinity();
+  Scalar upper = ScalarTraits<Scalar>::infinity();
+
+  // Whether q lies within the limits (always true for an unlimited joint).
+  bool within_limits(Scalar q) const { return !limited || (q >= lower && q <= upper); }
+};
+
+template <class Scalar>
+struct FrameTpl {
+  std::string name;
+  int joint = -1;                             // the joint that carries it, -1 = the fixed base
+  SE3Tpl<Scalar> pose = SE3Tpl<Scalar>::Identity();  // world pose at the reference configuration
+};
+
+template <class Scalar>
+class ModelTpl {
+ public:
+  using Joint = JointTpl<Scalar>;
+  using Frame = FrameTpl<Scalar>;
+
+  ModelTpl() = default;
+  // Validates and freezes the tree: parents precede children, axes are unit (normalised here,
+  // an axis of zero length is an error), every number is finite, lower ≤ upper on limited joints,
+  // frames refer to existing joints. Throws InvalidArgument naming the offending joint or frame.
+  ModelTpl(std::vector<Joint> joints, std::vector<Frame> frames = {})
+      : joints_(std::move(joints)), frames_(std::move(frames)) {
+    const int n = int(joints_.size());
+    path_offset_.assign(1, 0);
+    for (int j = 0; j < n; ++j) {
+      Joint& J = joints_[j];
+      const std::string who = "joint '" + J.name + "'";
+      if (J.parent < -1 || J.parent >= j)
+        throw InvalidArgument(who + ": parent index must be -1 or an earlier joint");
+      if (!J.axis.allFinite() || !J.anchor.allFinite() || !std::isfinite(J.reference))
+        throw InvalidArgument(who + ": axis, anchor and reference must be finite");
+      const Scalar norm = J.axis.norm();
+      if (!(norm > ScalarTraits<Scalar>::dummy_precision()))
+        throw InvalidArgument(who + ": axis has zero length");
+      J.axis /= norm;
+      if (J.limited && (std::isnan(J.lower) || std::isnan(J.upper) || J.lower > J.upper))
+        throw InvalidArgument(who + ": limits must satisfy lower <= upper");
+      // Path from the base: the parent's path, then j.
+      if (J.parent >= 0)
+        path_.insert(path_.end(), path_.begin() + path_offset_[J.parent], path_.begin() + path_offset_[J.parent + 1]);
+      path_.push_back(j);
+      path_offset_.push_back(int(path_.size()));
+    }
+    for (const Frame& f : frames_) {
+      if (f.joint < -1 || f.joint >= n) throw InvalidArgument("frame '" + f.name + "': joint index out of range");
+      if (!f.pose.R.allFinite() || !f.pose.p.allFinite()) throw InvalidArgument("frame '" + f.name + "': pose must be finite");
+    }
+  }
+
+  int num_joints() const { return int(joints_.size()); }
+  int num_frames() const { return int(frames_.size()); }
+  const Joint& joint(int j) const { return joints_[j]; }
+  const Frame& frame(int f) const { return frames_[f]; }
+  const std::vector<Joint>& joints() const { return joints_; }
+  const std::vector<Frame>& frames() const { return frames_; }
+
+  // The joints from the base to j inclusive, root first (those that move joint j's body).
+  std::pair<const int*, const int*> path(int j) const {
+    return {path_.data() + path_offset_[j], path_.data() + path_offset_[j + 1]};
+  }
+  // Whether joint a is j or one of its ancestors.
+  bool supports(int a, int j) const {
+    for (; j >= 0; j = joints_[j].parent)
+      if (j == a) return true;
+    return false;
+  }
+
+  // Index of the joint / frame called `name`, or -1.
+  int find_joint(const std::string& name) const { return find(joints_, name); }
+  int find_frame(const std::string& name) const { return find(frames_, name); }
+
+  // The reference configuration (every joint at `reference`).
+  VectorX<Scalar> reference_configuration() const {
+    VectorX<Scalar> q(num_joints());
+    for (int j = 0; j < num_joints(); ++j) q[j] = joints_[j].reference;
+    return q;
+  }
+
+  template <class NewScalar>
+  ModelTpl<NewScalar> cast() const {
+    std::vector<JointTpl<NewScalar>> joints;
+    for (const Joint& J : joints_)
+      joints.push_back({J.name, J.type, J.parent, J.axis.template cast<NewScalar>(), J.anchor.template cast<NewScalar>(),
+                        NewScalar(J.reference), J.limited, NewScalar(J.lower), NewScalar(J.upper)});
+    std::vector<FrameTpl<NewScalar>> frames;
+    for (const Frame& f : frames_) frames.push_back({f.name, f.joint, f.pose.template cast<NewScalar>()});
+    return ModelTpl<NewScalar>(std::move(joints), std::move(frames));
+  }
+
+ private:
+  template <class T>
+  static int find(const std::vector<T>& items, const std::string& name) {
+    for (std::size_t i = 0; i < items.size(); ++i)
+      if (items[i].name == name) return int(i);
+    return -1;
+  }
+  std::vector<Joint> joints_;
+  std::vector<Frame> frames_;
+  std::vector<int> path_, path_offset_{0};
+};
+
+using Joint = JointTpl<double>;
+using Frame = FrameTpl<double>;
+using Model = ModelTpl<double>;
+
+}  // namespace lego::kinematics

@@ -1,0 +1,17 @@
+#pragma once
+// lego: the umbrella header. Includes every public module; the lower floor (core, lie, kinematics,
+// nn, opt, metrics, io) first, then the design pipeline built on it (design, retarget, pipeline).
+
+#include "lego/core/error.hpp"
+#include "lego/core/rng.hpp"
+#include "lego/core/scalar.hpp"
+
+#include "lego/lie/conventions.hpp"
+#include "lego/lie/screw.hpp"
+#include "lego/lie/se3.hpp"
+#include "lego/lie/so3.hpp"
+
+#include "lego/kinematics/data.hpp"
+#include "lego/kinematics/fk.hpp"
+#include "lego/kinematics/ik.hpp"
+#include "lego/kinematics/model.hpp"

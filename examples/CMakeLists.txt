@@ -8,3 +8,4 @@ function(lego_add_example name)
 endfunction()
 
 lego_add_example(humanoid_ik)
+lego_add_example(inspect_motion)

@@ -20,6 +20,7 @@ lego_add_test(test_core)
 lego_add_test(test_lie)
 lego_add_test(test_kinematics)
 lego_add_test(test_ik)
+lego_add_test(test_bvh)
 
 add_subdirectory(consumer)
 add_test(NAME umbrella_header_is_complete

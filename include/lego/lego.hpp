@@ -15,3 +15,7 @@
 #include "lego/kinematics/fk.hpp"
 #include "lego/kinematics/ik.hpp"
 #include "lego/kinematics/model.hpp"
+
+#include "lego/io/bvh.hpp"
+#include "lego/io/bvh_fk.hpp"
+#include "lego/io/number.hpp"

@@ -20,6 +20,23 @@ lego_add_test(test_core)
 lego_add_test(test_lie)
 lego_add_test(test_kinematics)
 lego_add_test(test_ik)
+# metrics/: known cases, and numpy/scipy references through the first python3 that imports scipy
+# (a pyenv shim found first on PATH may lack it; Debian's python3-scipy lives in /usr/bin/python3).
+set(LEGO_SCIPY_PYTHON "")
+foreach(_lego_py IN ITEMS "${Python3_EXECUTABLE}" /usr/bin/python3)
+  if(_lego_py AND NOT LEGO_SCIPY_PYTHON)
+    execute_process(COMMAND "${_lego_py}" -c "import numpy, scipy.spatial, scipy.linalg"
+                    RESULT_VARIABLE _lego_py_rc OUTPUT_QUIET ERROR_QUIET)
+    if(_lego_py_rc EQUAL 0)
+      set(LEGO_SCIPY_PYTHON "${_lego_py}")
+    endif()
+  endif()
+endforeach()
+lego_add_test(test_metrics)
+lego_add_test(test_metrics_scipy ARGS -- ${LEGO_SCIPY_PYTHON})
+# opt/: VOO on standard functions against random search; minimize() evaluates batches on std::threads.
+find_package(Threads REQUIRED)
+lego_add_test(test_voo LIBS Threads::Threads)
 lego_add_test(test_bvh)
 
 add_subdirectory(consumer)

@@ -1,4 +1,6 @@
 #define BOOST_TEST_MODULE bvh
+#include "support/count_allocations.hpp"  // first: it configures Eigen
+
 #include <boost/test/unit_test.hpp>
 
 #include <charconv>
@@ -15,7 +17,6 @@
 #include "lego/core/rng.hpp"
 #include "lego/io/bvh.hpp"
 #include "lego/io/bvh_fk.hpp"
-#include "support/count_allocations.hpp"
 
 // Every member of the class templates compiles for both scalars.
 template struct lego::io::BvhMotionTpl<float>;
@@ -277,9 +278,9 @@ BOOST_AUTO_TEST_CASE(no_allocation_per_frame_or_per_value) {
   BOOST_TEST_MESSAGE("parse: " << parse_allocations << " allocations for " << m.values.size() << " values");
   BOOST_TEST(parse_allocations < 20 * long(m.num_joints()));
   BvhPose pose(m);
-  const long before_fk = lego::testing::allocation_count.load();
+  lego::testing::AllocationCounter counter;
   for (std::size_t k = 0; k < m.num_frames(); ++k) lego::io::bvh_fk(m, k, pose);
-  BOOST_TEST(lego::testing::allocation_count.load() - before_fk == 0);
+  BOOST_TEST(counter.count() == 0);
 }
 
 BOOST_AUTO_TEST_CASE(several_roots_and_all_frames_buffer) {

@@ -1,8 +1,9 @@
 #define BOOST_TEST_MODULE ik
+#include "support/count_allocations.hpp"  // first: it configures Eigen
+
 #include <boost/test/unit_test.hpp>
 
 #include "lego/kinematics/ik.hpp"
-#include "support/count_allocations.hpp"
 #include "support/random_models.hpp"
 
 using namespace lego;
@@ -167,7 +168,7 @@ BOOST_AUTO_TEST_CASE(warm_started_solve_does_not_allocate) {
   const Eigen::VectorXd q_star = random_within_limits(model, rng);
   const auto targets = targets_at(model, data, q_star);
   Eigen::VectorXd q = q_star + Eigen::VectorXd::Constant(q_star.size(), 0.05);
-  const long before = lego::testing::allocation_count;
+  lego::testing::AllocationCounter counter;
   ik(model, data, targets, q);
-  BOOST_TEST(lego::testing::allocation_count - before == 0);
+  BOOST_TEST(counter.count() == 0);
 }

@@ -1,9 +1,10 @@
 #define BOOST_TEST_MODULE kinematics
 #include <boost/mpl/list.hpp>
+#include "support/count_allocations.hpp"  // first: it configures Eigen
+
 #include <boost/test/unit_test.hpp>
 
 #include "lego/kinematics/fk.hpp"
-#include "support/count_allocations.hpp"
 #include "support/random_models.hpp"
 
 using namespace lego;
@@ -122,14 +123,14 @@ BOOST_AUTO_TEST_CASE(no_allocation_after_data_is_built) {
   Eigen::VectorXd q = Eigen::VectorXd::Zero(model.num_joints());
   Matrix3X<double> J(3, model.num_joints());
   Matrix6X<double> Js(6, model.num_joints());
-  const long before = lego::testing::allocation_count;
+  lego::testing::AllocationCounter counter;
   for (int k = 0; k < 100; ++k) {
     q[k % q.size()] = 0.01 * k;
     fk(model, data, q);
     for (int f = 0; f < model.num_frames(); ++f) frame_point_jacobian(model, data, f, J);
     space_jacobian(model, data, Js);
   }
-  BOOST_TEST(lego::testing::allocation_count - before == 0);
+  BOOST_TEST(counter.count() == 0);
 }
 
 BOOST_AUTO_TEST_CASE(model_validation) {

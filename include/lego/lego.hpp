@@ -16,6 +16,13 @@
 #include "lego/kinematics/ik.hpp"
 #include "lego/kinematics/model.hpp"
 
+#include "lego/opt/batch_evaluate.hpp"
+#include "lego/opt/box.hpp"
+#include "lego/opt/voo.hpp"
+
+#include "lego/metrics/mpjpe.hpp"
+#include "lego/metrics/procrustes.hpp"
+
 #include "lego/io/bvh.hpp"
 #include "lego/io/bvh_fk.hpp"
 #include "lego/io/number.hpp"

@@ -1,17 +1,50 @@
 #pragma once
-// Counts heap allocations of the test binary, so tests can prove that hot paths do not allocate.
-// Include in exactly one translation unit of a test executable.
+// Counts heap allocations of a test binary, so tests can prove that hot paths do not allocate:
+// operator new is replaced by a counting one, and Eigen's own heap use (it calls malloc, which the
+// counter cannot see) is caught by Eigen's "no malloc" mode, whose assertions are redirected to a
+// counter (Release builds would otherwise compile them out).
+//
+// Include this first (before anything that includes Eigen) in exactly one translation unit of a test
+// executable, and measure with:   lego::testing::AllocationCounter counter;  ...;  counter.count()
+#define EIGEN_RUNTIME_NO_MALLOC
 #include <atomic>
 #include <cstdlib>
 #include <new>
 
-// GCC flags free() of operator new memory; here operator new itself is malloc.
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-
 namespace lego::testing {
 inline std::atomic<long> allocation_count{0};
-}
+inline std::atomic<long> eigen_assert_failures{0};
+}  // namespace lego::testing
 
+#define eigen_assert(x)                                             \
+  do {                                                              \
+    if (!(x)) ++lego::testing::eigen_assert_failures;               \
+  } while (false)
+
+#include <Eigen/Core>
+
+namespace lego::testing {
+// Allocations (operator new and Eigen heap use) from construction to the first count(), which ends
+// the measurement (Eigen may allocate again afterwards).
+class AllocationCounter {
+ public:
+  AllocationCounter() : new_(allocation_count), eigen_(eigen_assert_failures) {
+    Eigen::internal::set_is_malloc_allowed(false);
+  }
+  ~AllocationCounter() { Eigen::internal::set_is_malloc_allowed(true); }
+  long count() {
+    Eigen::internal::set_is_malloc_allowed(true);
+    if (result_ < 0) result_ = (allocation_count - new_) + (eigen_assert_failures - eigen_);
+    return result_;
+  }
+
+ private:
+  long new_, eigen_, result_ = -1;
+};
+}  // namespace lego::testing
+
+// GCC flags free() of operator new memory; here operator new itself is malloc.
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
 void* operator new(std::size_t size) {
   ++lego::testing::allocation_count;
   if (void* p = std::malloc(size ? size : 1)) return p;

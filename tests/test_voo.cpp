@@ -1,0 +1,488 @@
+#define BOOST_TEST_MODULE voo
+#include "support/count_allocations.hpp"  // first: it configures Eigen
+
+#include <boost/test/unit_test.hpp>
+
+
+#include <chrono>
+#include <cmath>
+#include <iomanip>
+#include <iostream>
+#include <stdexcept>
+#include <vector>
+
+#include "lego/core/rng.hpp"
+#include "lego/core/scalar.hpp"
+#include "lego/opt/box.hpp"
+#include "lego/opt/voo.hpp"
+
+using lego::Rng;
+using lego::VectorX;
+using lego::opt::Box;
+using lego::opt::VooAcceptance;
+using lego::opt::VooOptions;
+using lego::opt::VooResult;
+using lego::opt::VooSampleKind;
+using Ref = Eigen::Ref<const Eigen::VectorXd>;
+
+namespace {
+
+constexpr double kPi = lego::ScalarTraits<double>::pi();
+
+// Sphere with its minimum (0) off the box centre.
+double sphere(const Ref& x) {
+  double s = 0;
+  for (Eigen::Index i = 0; i < x.size(); ++i) {
+    const double c = 3.7 - 2.9 * double(i % 3);
+    s += (x(i) - c) * (x(i) - c);
+  }
+  return s;
+}
+
+// Branin on [-5, 10] × [0, 15]: global minimum 0.397887 at three points.
+double branin(const Ref& x) {
+  const double b = 5.1 / (4 * kPi * kPi), c = 5 / kPi, t = 1 / (8 * kPi);
+  const double u = x(1) - b * x(0) * x(0) + c * x(0) - 6;
+  return u * u + 10 * (1 - t) * std::cos(x(0)) + 10;
+}
+
+// Rastrigin on [-5.12, 5.12]^d: minimum 0 at the origin, a grid of local minima.
+double rastrigin(const Ref& x) {
+  double s = 10 * double(x.size());
+  for (Eigen::Index i = 0; i < x.size(); ++i) s += x(i) * x(i) - 10 * std::cos(2 * kPi * x(i));
+  return s;
+}
+
+struct Problem {
+  const char* name;
+  double (*f)(const Ref&);
+  Box box;
+  bool voo_must_win;
+};
+
+std::vector<Problem> problems() {
+  return {
+      {"sphere-2D", sphere, Box::cube(2, -15, 15), true},
+      {"sphere-3D", sphere, Box::cube(3, -15, 15), true},
+      {"branin-2D", branin, Box((Eigen::VectorXd(2) << -5, 0).finished(), (Eigen::VectorXd(2) << 10, 15).finished()),
+       true},
+      {"rastrigin-2D", rastrigin, Box::cube(2, -5.12, 5.12), false},
+      {"rastrigin-3D", rastrigin, Box::cube(3, -5.12, 5.12), false},
+  };
+}
+
+// The best of `budget` uniform samples, drawn with the same sampler VOO uses.
+double random_search(double (*f)(const Ref&), const Box& box, int budget, Rng& rng) {
+  Eigen::VectorXd x(box.dim());
+  double best = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < budget; ++i) {
+    lego::opt::sample_uniform(box, rng, x);
+    best = std::min(best, f(x));
+  }
+  return best;
+}
+
+double mean(const std::vector<double>& v) {
+  double s = 0;
+  for (double x : v) s += x;
+  return s / double(v.size());
+}
+
+double stddev(const std::vector<double>& v) {
+  const double m = mean(v);
+  double s = 0;
+  for (double x : v) s += (x - m) * (x - m);
+  return std::sqrt(s / double(v.size() - 1));
+}
+
+void check_bitwise_equal(const VooResult& a, const VooResult& b) {
+  BOOST_TEST(a.size() == b.size());
+  BOOST_TEST((a.points.array() == b.points.array()).all());
+  BOOST_TEST((a.values.array() == b.values.array()).all());
+  BOOST_TEST((a.best_so_far.array() == b.best_so_far.array()).all());
+  BOOST_TEST((a.kinds == b.kinds));
+  BOOST_TEST((a.inner_tries == b.inner_tries));
+  BOOST_TEST(a.best_index == b.best_index);
+  BOOST_TEST(a.failures == b.failures);
+  BOOST_TEST(a.first_failure == b.first_failure);
+}
+
+// The earliest minimiser of values(0..n-1) among finite values, or -1.
+Eigen::Index best_before(const VooResult& r, Eigen::Index n) {
+  Eigen::Index b = -1;
+  for (Eigen::Index i = 0; i < n; ++i)
+    if (std::isfinite(r.values(i)) && (b < 0 || r.values(i) < r.values(b))) b = i;
+  return b;
+}
+
+// Structural invariants every result must satisfy, recomputed from its own points and values.
+void check_invariants(const VooResult& r, const Box& box, const VooOptions& o) {
+  BOOST_TEST(r.size() == o.n_init + o.iterations);
+  BOOST_TEST(r.points.cols() == r.size());
+  int outside = 0;
+  for (Eigen::Index i = 0; i < r.size(); ++i) outside += !box.contains(r.points.col(i));
+  BOOST_TEST(outside == 0);
+  double running = std::numeric_limits<double>::infinity();
+  bool curve_ok = true;
+  for (Eigen::Index i = 0; i < r.size(); ++i) {
+    running = std::min(running, r.values(i));
+    curve_ok = curve_ok && r.best_so_far(i) == running;
+    const bool init = i < o.n_init;
+    curve_ok = curve_ok && (init == (r.kinds[i] == VooSampleKind::initial));
+    curve_ok = curve_ok && r.inner_tries[i] >= 0 && r.inner_tries[i] <= o.max_inner_tries;
+  }
+  BOOST_TEST(curve_ok);
+  BOOST_TEST(r.best_index == best_before(r, r.size()));
+  if (r.has_best()) {
+    BOOST_TEST(r.best_value == r.values(r.best_index));
+    BOOST_TEST((r.best_point.array() == r.points.col(r.best_index).array()).all());
+  }
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(voo_beats_random_search_on_the_same_budget) {
+  constexpr int kSeeds = 200;
+  const VooOptions paper;  // 16 + 30 = 46 evaluations, as in the paper
+  const int budget = paper.n_init + paper.iterations;
+  std::cout << "mean ± std of the best of " << budget << " evaluations over " << kSeeds << " seeds\n"
+            << std::left << std::setw(14) << "problem" << std::setw(22) << "VOO paper radius" << std::setw(22)
+            << "VOO exact Voronoi" << "uniform random\n";
+  for (const Problem& p : problems()) {
+    std::vector<double> voo_paper, voo_exact, rs;
+    for (int seed = 0; seed < kSeeds; ++seed) {
+      VooOptions exact = paper;
+      exact.acceptance = VooAcceptance::exact_voronoi;
+      Rng r1(Rng::derive_seed(123456789, seed)), r2(Rng::derive_seed(123456789, seed)),
+          r3(Rng::derive_seed(987654321, seed));
+      const VooResult a = lego::opt::minimize(p.f, p.box, paper, r1);
+      const VooResult b = lego::opt::minimize(p.f, p.box, exact, r2);
+      check_invariants(a, p.box, paper);
+      check_invariants(b, p.box, exact);
+      voo_paper.push_back(a.best_value);
+      voo_exact.push_back(b.best_value);
+      rs.push_back(random_search(p.f, p.box, budget, r3));
+    }
+    std::cout << std::setw(14) << p.name << std::fixed << std::setprecision(4) << std::right << std::setw(8)
+              << mean(voo_paper) << " ± " << std::left << std::setw(11) << stddev(voo_paper) << std::right
+              << std::setw(8) << mean(voo_exact) << " ± " << std::left << std::setw(11) << stddev(voo_exact)
+              << mean(rs) << " ± " << stddev(rs) << std::defaultfloat << "\n";
+    if (p.voo_must_win) {
+      BOOST_TEST(mean(voo_paper) < mean(rs), p.name << ": VOO (paper radius) no better than random search");
+      BOOST_TEST(mean(voo_exact) < mean(rs), p.name << ": VOO (exact Voronoi) no better than random search");
+    }
+  }
+  std::cout.flush();
+}
+
+BOOST_AUTO_TEST_CASE(longer_budgets) {
+  // With σ ∝ the best point's nearest-neighbour distance, every accepted local sample near the best
+  // halves that distance, so local steps shrink geometrically and the search stalls wherever it is;
+  // with the paper's squared radius most local samples then become fallbacks right next to the best,
+  // leaving only the global samples to make progress. Measured here, asserted only where it holds.
+  constexpr int kSeeds = 40;
+  const Box box = Box::cube(2, -15, 15);
+  const Box branin_box((Eigen::VectorXd(2) << -5, 0).finished(), (Eigen::VectorXd(2) << 10, 15).finished());
+  for (int iterations : {100, 300}) {
+    std::vector<double> paper, exact, rs, paper_b, exact_b, rs_b;
+    int paper_fallbacks = 0, exact_fallbacks = 0;
+    for (int seed = 0; seed < kSeeds; ++seed) {
+      VooOptions o;
+      o.iterations = iterations;
+      VooOptions e = o;
+      e.acceptance = VooAcceptance::exact_voronoi;
+      Rng r1(seed), r2(seed), r3(seed + 1000);
+      const VooResult a = lego::opt::minimize(sphere, box, o, r1);
+      const VooResult b = lego::opt::minimize(sphere, box, e, r2);
+      const VooResult c = lego::opt::minimize(branin, branin_box, o, r1);
+      const VooResult d = lego::opt::minimize(branin, branin_box, e, r2);
+      check_invariants(a, box, o);
+      check_invariants(b, box, e);
+      check_invariants(c, branin_box, o);
+      check_invariants(d, branin_box, e);
+      for (VooSampleKind k : a.kinds) paper_fallbacks += k == VooSampleKind::local_fallback;
+      for (VooSampleKind k : b.kinds) exact_fallbacks += k == VooSampleKind::local_fallback;
+      paper.push_back(a.best_value);
+      exact.push_back(b.best_value);
+      paper_b.push_back(c.best_value);
+      exact_b.push_back(d.best_value);
+      rs.push_back(random_search(sphere, box, 16 + iterations, r3));
+      rs_b.push_back(random_search(branin, branin_box, 16 + iterations, r3));
+      // The known minimum is a floor no run may cross.
+      BOOST_TEST(c.best_value >= 0.397887 - 1e-6);
+      BOOST_TEST(d.best_value >= 0.397887 - 1e-6);
+    }
+    std::cout << 16 + iterations << " evaluations, mean best over " << kSeeds << " seeds: sphere-2D paper "
+              << mean(paper) << " (" << paper_fallbacks << " fallbacks), exact " << mean(exact) << " ("
+              << exact_fallbacks << " fallbacks), random " << mean(rs) << "; branin paper " << mean(paper_b)
+              << ", exact " << mean(exact_b) << ", random " << mean(rs_b) << "\n";
+    // Only the clear margin is asserted: on Branin the two are within noise of each other here.
+    BOOST_TEST(mean(exact) < mean(rs));
+  }
+}
+
+BOOST_AUTO_TEST_CASE(deterministic_per_seed) {
+  const Box box = Box::cube(3, -15, 15);
+  for (VooAcceptance acc : {VooAcceptance::paper_radius, VooAcceptance::exact_voronoi}) {
+    VooOptions o;
+    o.acceptance = acc;
+    Rng a(7), b(7), c(8);
+    const VooResult ra = lego::opt::minimize(sphere, box, o, a);
+    const VooResult rb = lego::opt::minimize(sphere, box, o, b);
+    const VooResult rc = lego::opt::minimize(sphere, box, o, c);
+    check_bitwise_equal(ra, rb);
+    BOOST_TEST(!(ra.points.array() == rc.points.array()).all());
+    // The generators end in the same state too: nothing else drew from them.
+    BOOST_TEST(a() == b());
+  }
+}
+
+BOOST_AUTO_TEST_CASE(ask_tell_by_hand_equals_minimize) {
+  const Box box = Box::cube(2, -15, 15);
+  VooOptions o;
+  o.acceptance = VooAcceptance::exact_voronoi;
+  Rng r1(99), r2(99);
+  const VooResult ref = lego::opt::minimize(branin, box, o, r1);
+  lego::opt::Voo voo(box, o);
+  Eigen::VectorXd values(16);
+  while (voo.num_evaluated() < 46) {
+    const Eigen::Ref<const Eigen::MatrixXd> X = voo.ask(r2);
+    for (Eigen::Index i = 0; i < X.cols(); ++i) values(i) = branin(X.col(i));
+    voo.tell(values.head(X.cols()));
+  }
+  check_bitwise_equal(ref, voo.result());
+}
+
+BOOST_AUTO_TEST_CASE(identical_for_one_and_two_threads) {
+  const Box box = Box::cube(3, -15, 15);
+  // An objective that fails on part of the box, to compare failure reports too.
+  auto f = [](const Ref& x) -> double {
+    if (x(0) > 9) throw std::runtime_error("x0 too large");
+    if (x(1) > 11) return std::nan("");
+    return rastrigin(x / 3);
+  };
+  for (int batch : {1, 4}) {
+    for (VooAcceptance acc : {VooAcceptance::paper_radius, VooAcceptance::exact_voronoi}) {
+      VooOptions o1;
+      o1.batch_size = batch;
+      o1.iterations = 60;
+      o1.acceptance = acc;
+      VooOptions o2 = o1;
+      o2.threads = 2;
+      VooOptions o5 = o1;
+      o5.threads = 5;
+      for (std::uint64_t seed : {1u, 2u, 3u}) {
+        Rng a(seed), b(seed), c(seed);
+        const VooResult r1 = lego::opt::minimize(f, box, o1, a);
+        const VooResult r2 = lego::opt::minimize(f, box, o2, b);
+        const VooResult r5 = lego::opt::minimize(f, box, o5, c);
+        check_bitwise_equal(r1, r2);
+        check_bitwise_equal(r1, r5);
+        check_invariants(r2, box, o2);
+      }
+    }
+  }
+}
+
+BOOST_AUTO_TEST_CASE(nan_and_throwing_objectives_count_as_infinity) {
+  const Box box = Box::cube(2, -15, 15);
+  auto f = [](const Ref& x) -> double {
+    if (x(0) > 5) return std::nan("");
+    if (x(1) > 10) throw std::runtime_error("simulated retargeting failure");
+    if (x(1) < -12) return -std::numeric_limits<double>::infinity();
+    return sphere(x);
+  };
+  for (int threads : {1, 2}) {
+    VooOptions o;
+    o.threads = threads;
+    o.iterations = 100;
+    Rng rng(5);
+    const VooResult r = lego::opt::minimize(f, box, o, rng);
+    check_invariants(r, box, o);
+    // Recount from the points, independently of the optimiser's bookkeeping.
+    Eigen::Index expected = 0, first = -1;
+    for (Eigen::Index i = 0; i < r.size(); ++i) {
+      const bool fails = r.points(0, i) > 5 || r.points(1, i) > 10 || r.points(1, i) < -12;
+      expected += fails;
+      if (fails && first < 0) first = i;
+      BOOST_TEST((fails ? r.values(i) == std::numeric_limits<double>::infinity() : std::isfinite(r.values(i))));
+    }
+    BOOST_TEST(expected > 0);
+    BOOST_TEST(r.failures == expected);
+    BOOST_TEST(r.first_failure.find("evaluation " + std::to_string(first) + " ") == 0);
+    BOOST_TEST(r.has_best());
+    BOOST_TEST(std::isfinite(r.best_value));
+    std::cout << threads << " thread(s): " << r.failures << " failures of " << r.size() << "; first: " << r.first_failure
+              << "\n";
+  }
+  // Nothing ever succeeds: no best, every later sample is global, nothing hangs.
+  VooOptions o;
+  Rng rng(6);
+  const VooResult none = lego::opt::minimize([](const Ref&) -> double { throw std::logic_error("always"); }, box, o, rng);
+  BOOST_TEST(none.failures == 46);
+  BOOST_TEST(!none.has_best());
+  BOOST_TEST(none.best_point.size() == 0);
+  BOOST_TEST(none.first_failure == "evaluation 0 threw: always");
+  for (Eigen::Index i = o.n_init; i < none.size(); ++i) BOOST_TEST((none.kinds[i] == VooSampleKind::global));
+}
+
+BOOST_AUTO_TEST_CASE(accepted_local_samples_satisfy_their_acceptance_test) {
+  // Recompute, for every accepted local sample i, the best point b among 0..i-1 and check the rule.
+  int checked_exact = 0, checked_paper = 0, fallbacks = 0;
+  for (int d : {2, 3}) {
+    const Box box = Box::cube(d, -15, 15);
+    for (VooAcceptance acc : {VooAcceptance::paper_radius, VooAcceptance::exact_voronoi}) {
+      for (int seed = 0; seed < 30; ++seed) {
+        VooOptions o;
+        o.iterations = 120;
+        o.acceptance = acc;
+        Rng rng(Rng::derive_seed(31337, seed));
+        const VooResult r = lego::opt::minimize(rastrigin, box, o, rng);
+        for (Eigen::Index i = o.n_init; i < r.size(); ++i) {
+          const VooSampleKind k = r.kinds[i];
+          if (k == VooSampleKind::local_fallback) ++fallbacks;
+          if (k != VooSampleKind::local_uniform && k != VooSampleKind::local_gaussian) continue;
+          const Eigen::Index b = best_before(r, i);
+          BOOST_REQUIRE(b >= 0);
+          const double to_best = (r.points.col(i) - r.points.col(b)).norm();
+          double nearest_other = std::numeric_limits<double>::infinity(), nn_of_best = nearest_other;
+          for (Eigen::Index j = 0; j < i; ++j) {
+            if (j == b) continue;
+            nearest_other = std::min(nearest_other, (r.points.col(i) - r.points.col(j)).norm());
+            nn_of_best = std::min(nn_of_best, (r.points.col(b) - r.points.col(j)).norm());
+          }
+          if (acc == VooAcceptance::exact_voronoi) {
+            BOOST_TEST(to_best < nearest_other);
+            ++checked_exact;
+          } else {
+            BOOST_TEST(to_best < nn_of_best * nn_of_best);
+            ++checked_paper;
+          }
+          BOOST_TEST(r.inner_tries[i] >= 1);
+          BOOST_TEST((r.inner_tries[i] <= o.n_switch) == (k == VooSampleKind::local_uniform));
+        }
+      }
+    }
+  }
+  std::cout << "acceptance checked on " << checked_exact << " exact-Voronoi and " << checked_paper
+            << " paper-radius local samples (" << fallbacks << " fallbacks)\n";
+  BOOST_TEST(checked_exact > 500);
+  BOOST_TEST(checked_paper > 500);
+}
+
+BOOST_AUTO_TEST_CASE(inner_loop_respects_its_bound) {
+  // In a tiny box every nearest-neighbour distance is < 0.2, so the paper's radius r = nn² < 0.04
+  // is smaller than the Gaussian's typical step 0.6·nn: most local samples exhaust their tries.
+  const Box box = Box::cube(2, -0.05, 0.05);
+  for (int max_tries : {500, 37}) {
+    VooOptions o;
+    o.iterations = 200;
+    o.max_inner_tries = max_tries;
+    o.n_switch = std::min(20, max_tries);
+    Rng rng(3);
+    const VooResult r = lego::opt::minimize(sphere, box, o, rng);
+    check_invariants(r, box, o);
+    int fallbacks = 0, over = 0;
+    for (Eigen::Index i = 0; i < r.size(); ++i) {
+      over += r.inner_tries[i] > max_tries;
+      if (r.kinds[i] == VooSampleKind::local_fallback) {
+        ++fallbacks;
+        BOOST_TEST(r.inner_tries[i] == max_tries);
+      }
+    }
+    BOOST_TEST(over == 0);
+    BOOST_TEST(fallbacks > 20);
+    std::cout << "max_inner_tries " << max_tries << ": " << fallbacks << " fallbacks in " << r.size() - o.n_init
+              << " iterations\n";
+  }
+}
+
+BOOST_AUTO_TEST_CASE(high_dimensional_run_works_and_is_fast) {
+  const Box box = Box::cube(120, -15, 15);
+  for (VooAcceptance acc : {VooAcceptance::paper_radius, VooAcceptance::exact_voronoi}) {
+    VooOptions o;
+    o.acceptance = acc;
+    Rng rng(123456789);
+    auto t0 = std::chrono::steady_clock::now();
+    const VooResult paper_budget = lego::opt::minimize(sphere, box, o, rng);
+    const double ms46 = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    check_invariants(paper_budget, box, o);
+    o.iterations = 1000;
+    t0 = std::chrono::steady_clock::now();
+    const VooResult long_run = lego::opt::minimize(sphere, box, o, rng);
+    const double ms1016 = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    check_invariants(long_run, box, o);
+    // Progress over the initial design, measured on the objective itself.
+    BOOST_TEST(long_run.best_value < long_run.best_so_far(o.n_init - 1));
+    std::cout << "120-D " << (acc == VooAcceptance::paper_radius ? "paper radius" : "exact Voronoi") << ": 46 evals "
+              << ms46 << " ms, 1016 evals " << ms1016 << " ms; best " << long_run.best_value << " (initial best "
+              << long_run.best_so_far(o.n_init - 1) << ")\n";
+    BOOST_TEST(ms1016 < 5000.0);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(misuse_throws) {
+  const Box box = Box::cube(2, -1, 1);
+  VooOptions bad;
+  bad.n_init = 1;
+  BOOST_CHECK_THROW(lego::opt::Voo(box, bad), lego::InvalidArgument);
+  bad = VooOptions();
+  bad.p_global = 1.5;
+  BOOST_CHECK_THROW(lego::opt::Voo(box, bad), lego::InvalidArgument);
+  bad = VooOptions();
+  bad.threads = 0;
+  BOOST_CHECK_THROW(lego::opt::Voo(box, bad), lego::InvalidArgument);
+  BOOST_CHECK_THROW(Box::cube(2, 1, 1), lego::InvalidArgument);
+  BOOST_CHECK_THROW(Box::cube(0, -1, 1), lego::InvalidArgument);
+  BOOST_CHECK_THROW(Box(Eigen::VectorXd::Zero(2), Eigen::VectorXd::Ones(3)), lego::InvalidArgument);
+
+  lego::opt::Voo voo(box, VooOptions());
+  Rng rng(1);
+  const Eigen::Ref<const Eigen::MatrixXd> X = voo.ask(rng);
+  BOOST_TEST(X.cols() == 16);
+  BOOST_CHECK_THROW(voo.ask(rng), lego::InvalidArgument);                     // not told yet
+  BOOST_CHECK_THROW(voo.tell(Eigen::VectorXd::Zero(3)), lego::InvalidArgument);  // wrong count
+  voo.tell(Eigen::VectorXd::LinSpaced(16, 16, 1));
+  BOOST_TEST(voo.best_index() == 15);
+  BOOST_TEST(voo.default_batch() == 1);
+  BOOST_CHECK_THROW(voo.ask(rng, 0), lego::InvalidArgument);
+  BOOST_TEST(voo.ask(rng, 3).cols() == 3);  // a batch of 3, pending until told
+  BOOST_TEST(voo.num_pending() == 3);
+}
+
+BOOST_AUTO_TEST_CASE(float_instantiation) {
+  // The ask/tell state and minimize() compile and run for float too.
+  const lego::opt::BoxTpl<float> box = lego::opt::BoxTpl<float>::cube(3, -15.f, 15.f);
+  VooOptions o;
+  Rng rng(11);
+  const auto r = lego::opt::minimize(
+      [](const Eigen::Ref<const Eigen::VectorXf>& x) { return x.squaredNorm(); }, box, o, rng);
+  BOOST_TEST(r.size() == 46);
+  BOOST_TEST(r.best_value < r.best_so_far(15) + 1e-6f);
+  BOOST_TEST(std::isfinite(r.best_value));
+}
+
+BOOST_AUTO_TEST_CASE(steady_state_ask_tell_does_not_allocate) {
+  // After the constructor reserved n_init + iterations points, a whole run of ask/evaluate/tell
+  // allocates nothing, in 2-D and in 120-D, with either acceptance test.
+  for (int d : {2, 120}) {
+    for (VooAcceptance acc : {VooAcceptance::paper_radius, VooAcceptance::exact_voronoi}) {
+      VooOptions o;
+      o.iterations = 200;
+      o.acceptance = acc;
+      const Box box = Box::cube(d, -15, 15);
+      lego::opt::Voo voo(box, o);
+      Rng rng(d);
+      Eigen::VectorXd values(o.n_init);
+      lego::testing::AllocationCounter counter;
+      while (voo.num_evaluated() < o.n_init + o.iterations) {
+        const Eigen::Ref<const Eigen::MatrixXd> X = voo.ask(rng);
+        auto head = values.head(X.cols());
+        lego::opt::evaluate_batch<double>(sphere, X, 1, head);
+        voo.tell(head);
+      }
+      BOOST_TEST(counter.count() == 0);
+      BOOST_TEST(voo.num_evaluated() == 216);
+    }
+  }
+}

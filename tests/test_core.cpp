@@ -7,6 +7,7 @@
 #include "lego/core/error.hpp"
 #include "lego/core/rng.hpp"
 #include "lego/core/scalar.hpp"
+#include "lego/core/sincos.hpp"
 
 using lego::Rng;
 
@@ -89,4 +90,38 @@ BOOST_AUTO_TEST_CASE(scalar_traits_scale_with_precision) {
   BOOST_TEST(lego::ScalarTraits<float>::small_angle() > lego::ScalarTraits<double>::small_angle());
   BOOST_TEST(lego::ScalarTraits<double>::dummy_precision() < 1e-12);
   BOOST_TEST(std::abs(lego::deg2rad(180.0) - lego::ScalarTraits<double>::pi()) < 1e-15);
+}
+
+BOOST_AUTO_TEST_CASE(sincos_within_two_ulp_of_libm) {
+  // Ulp distance to glibc's (correctly rounded to < 1 ulp) sin and cos, over the ranges joints use,
+  // tiny angles, the quadrant boundaries, and the reduction limit.
+  // Near the zeros of sin and cos the reduction's absolute error (|k| · 8.5e-32) dominates the
+  // relative one; 1e-26 absolute is far below anything kinematics can see.
+  auto ulps = [](double a, double b) {
+    if (std::abs(a - b) <= 1e-26) return 0.0;
+    const double spacing = std::nextafter(std::abs(b), 1e300) - std::abs(b);
+    return std::abs(a - b) / std::max(spacing, 1e-300);
+  };
+  Rng rng(5);
+  double worst = 0;
+  std::vector<double> xs = {0.0, -0.0, 1e-300, 1e-9, 0.785398163397448, 1.5707963267948966, 3.141592653589793,
+                            -3.141592653589793, 4.71238898038469, 99999.0, -99999.0};
+  for (int i = 0; i < 200000; ++i) xs.push_back(rng.uniform(-7, 7));
+  for (int i = 0; i < 20000; ++i) xs.push_back(rng.uniform(-1e5, 1e5));
+  for (double x : xs) {
+    double s, c;
+    lego::sincos(x, s, c);
+    worst = std::max({worst, ulps(s, std::sin(x)), ulps(c, std::cos(x))});
+  }
+  BOOST_TEST(worst <= 2.0);
+  // Beyond the reduction range and for non-finite input it is libm's answer.
+  double s, c;
+  lego::sincos(3e7, s, c);
+  BOOST_TEST(s == std::sin(3e7));
+  lego::sincos(std::nan(""), s, c);
+  BOOST_TEST(std::isnan(s));
+  BOOST_TEST(std::isnan(c));
+  float sf, cf;
+  lego::sincos(0.5f, sf, cf);
+  BOOST_TEST(std::abs(sf - std::sin(0.5f)) <= 1e-7f);
 }

@@ -5,6 +5,7 @@
 #include "lego/core/error.hpp"
 #include "lego/core/rng.hpp"
 #include "lego/core/scalar.hpp"
+#include "lego/core/sincos.hpp"
 
 #include "lego/lie/conventions.hpp"
 #include "lego/lie/screw.hpp"

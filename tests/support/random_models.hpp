@@ -100,8 +100,10 @@ inline BodyTree random_tree(Rng& rng, int n, double prismatic_fraction = 0.1, do
   return t;
 }
 
-// The 20-joint humanoid upper body of the benchmarks: torso 2 (yaw, pitch), neck 2, and two 7-joint
-// arms; points of interest (frames, in order): l_shoulder, l_elbow, l_wrist, r_shoulder, r_elbow, r_wrist.
+// The 20-joint humanoid upper body of the benchmarks: torso 2 (yaw, pitch), neck 2, and per side a
+// shoulder-girdle joint and a 7-joint arm (the "torso 2, neck 2, two 7-joint arms" adds up to
+// 18; the girdles make the 20); points of interest (frames, in order): l_shoulder, l_elbow, l_wrist,
+// r_shoulder, r_elbow, r_wrist.
 inline kinematics::Model humanoid_upper_body() {
   using kinematics::Joint;
   using kinematics::JointType;
@@ -134,7 +136,8 @@ inline kinematics::Model humanoid_upper_body() {
     const Eigen::Vector3d elbow = shoulder + Eigen::Vector3d(0, 0.13 * s, -0.24);
     const Eigen::Vector3d wrist = elbow + Eigen::Vector3d(0, 0.13 * s, -0.24);
     const Eigen::Vector3d down = (wrist - elbow).normalized();
-    int j = add(p + "shoulder_pitch", pitch, Y, shoulder, -180, 60);
+    int j = add(p + "girdle", pitch, X, Eigen::Vector3d(0, 0.05 * s, 0.40), -15, 15);
+    j = add(p + "shoulder_pitch", j, Y, shoulder, -180, 60);
     j = add(p + "shoulder_roll", j, X, shoulder, s > 0 ? -10 : -160, s > 0 ? 160 : 10);
     j = add(p + "shoulder_yaw", j, down, shoulder, -90, 90);
     tips[side][0] = j;

@@ -3,15 +3,17 @@
 // None of these allocate: every output lives in Data or in the caller's matrix.
 #include <cmath>
 
+#include "lego/core/sincos.hpp"
 #include "lego/kinematics/data.hpp"
 
 namespace lego::kinematics {
 
 namespace detail {
-// Rotation by θ about the unit axis u: cosθ I + sinθ [u] + (1 - cosθ) u uᵀ.
+// Rotation about the unit axis u by the angle whose sine and cosine are s and c:
+// c I + s [u] + (1 - c) u uᵀ.
 template <class S>
-Matrix3<S> rotation_about(const Vector3<S>& u, S theta) {
-  const S s = std::sin(theta), c = std::cos(theta), k = S(1) - c;
+Matrix3<S> rotation_about(const Vector3<S>& u, S s, S c) {
+  const S k = S(1) - c;
   Matrix3<S> R;
   R << c + k * u.x() * u.x(), k * u.x() * u.y() - s * u.z(), k * u.x() * u.z() + s * u.y(),
        k * u.x() * u.y() + s * u.z(), c + k * u.y() * u.y(), k * u.y() * u.z() - s * u.x(),
@@ -31,37 +33,50 @@ void check_configuration(const ModelTpl<S>& model, const Eigen::MatrixBase<D>& q
 template <class S, class D>
 void fk(const ModelTpl<S>& model, DataTpl<S>& data, const Eigen::MatrixBase<D>& q) {
   detail::check_configuration(model, q);
+  const auto& screws = model.screws();
   const int n = model.num_joints();
   for (int j = 0; j < n; ++j) {
-    const JointTpl<S>& J = model.joint(j);
+    const detail::ScrewConstants<S>& J = screws[j];
     SE3Tpl<S>& g = data.joint_motion[j];
     const S theta = S(q[j]) - J.reference;
-    if (J.parent < 0) {
-      data.axis.col(j) = J.axis;
-      data.anchor.col(j) = J.anchor;
-      g.R.setIdentity();
-      g.p.setZero();
-    } else {
-      const SE3Tpl<S>& G = data.joint_motion[J.parent];
-      data.axis.col(j).noalias() = G.R * J.axis;
-      data.anchor.col(j).noalias() = G.R * J.anchor + G.p;
-      g = G;
-    }
     // g_j = g_parent · exp([S_j] θ) with S_j the joint's reference screw. (Composing on the left with
     // the current world screw instead is equal in exact arithmetic, but feeds each rotation's rounding
     // back into the next axis and doubles the error per joint.)
+    Matrix3<S> E = Matrix3<S>::Identity();
+    Vector3<S> t;
     if (J.type == JointType::revolute) {
-      const Matrix3<S> E = detail::rotation_about(J.axis, theta);
-      const Vector3<S> Ep = J.anchor - E * J.anchor;
-      g.p += g.R * Ep;
-      g.R = g.R * E;
+      S s, c;
+      sincos(theta, s, c);
+      E = detail::rotation_about(J.axis, s, c);
+      t = -s * J.u - (S(1) - c) * J.w;
     } else {
-      g.p += theta * data.axis.col(j);
+      t = theta * J.axis;
+    }
+    if (J.parent < 0) {
+      data.axis.col(j) = J.axis;
+      data.anchor.col(j) = J.anchor;
+      g.R = E;
+      g.p = t;
+    } else {
+      const SE3Tpl<S>& G = data.joint_motion[J.parent];
+      data.axis.col(j).noalias() = G.R * J.axis;
+      data.anchor.col(j).noalias() = G.R * J.anchor;
+      data.anchor.col(j) += G.p;
+      g.p.noalias() = G.R * t;
+      g.p += G.p;
+      g.R.noalias() = G.R * E;
     }
   }
   for (int f = 0; f < model.num_frames(); ++f) {
     const FrameTpl<S>& F = model.frame(f);
-    data.frame_pose[f] = F.joint < 0 ? F.pose : data.joint_motion[F.joint] * F.pose;
+    if (F.joint < 0) {
+      data.frame_pose[f] = F.pose;
+      continue;
+    }
+    const SE3Tpl<S>& G = data.joint_motion[F.joint];
+    data.frame_pose[f].R.noalias() = G.R * F.pose.R;
+    data.frame_pose[f].p.noalias() = G.R * F.pose.p;
+    data.frame_pose[f].p += G.p;
   }
 }
 

@@ -41,6 +41,18 @@ struct FrameTpl {
   SE3Tpl<Scalar> pose = SE3Tpl<Scalar>::Identity();  // world pose at the reference configuration
 };
 
+namespace detail {
+// What forward kinematics needs of a joint, packed contiguously and precomputed: the reference
+// screw's exp is (R(θ), -sinθ u - (1 - cosθ) w) with u = ω × q and w = ω × (ω × q).
+template <class Scalar>
+struct ScrewConstants {
+  Vector3<Scalar> axis, anchor, u, w;
+  Scalar reference;
+  int parent;
+  JointType type;
+};
+}  // namespace detail
+
 template <class Scalar>
 class ModelTpl {
  public:
@@ -73,6 +85,8 @@ class ModelTpl {
         path_.insert(path_.end(), path_.begin() + path_offset_[J.parent], path_.begin() + path_offset_[J.parent + 1]);
       path_.push_back(j);
       path_offset_.push_back(int(path_.size()));
+      const Vector3<Scalar> u = J.axis.cross(J.anchor);
+      screws_.push_back({J.axis, J.anchor, u, J.axis.cross(u), J.reference, J.parent, J.type});
     }
     for (const Frame& f : frames_) {
       if (f.joint < -1 || f.joint >= n) throw InvalidArgument("frame '" + f.name + "': joint index out of range");
@@ -97,6 +111,9 @@ class ModelTpl {
       if (j == a) return true;
     return false;
   }
+
+  // Precomputed per-joint constants of forward kinematics, in joint order.
+  const std::vector<detail::ScrewConstants<Scalar>>& screws() const { return screws_; }
 
   // Index of the joint / frame called `name`, or -1.
   int find_joint(const std::string& name) const { return find(joints_, name); }
@@ -130,6 +147,7 @@ class ModelTpl {
   std::vector<Joint> joints_;
   std::vector<Frame> frames_;
   std::vector<int> path_, path_offset_{0};
+  std::vector<detail::ScrewConstants<Scalar>> screws_;
 };
 
 using Joint = JointTpl<double>;

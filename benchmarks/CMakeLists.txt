@@ -23,3 +23,11 @@ lego_add_benchmark(bench_kinematics LIBS ${peer_libs} DEFINES ${peer_defs})
 if(orocos_kdl_FOUND)
   target_include_directories(bench_kinematics PRIVATE ${orocos_kdl_INCLUDE_DIRS})
 endif()
+
+# bench_io: lego's MJCF/URDF/BVH readers on ../shared/data, and mj_loadXML on the same MuJoCo copies.
+if(TARGET mujoco::mujoco)
+  lego_add_benchmark(bench_io LIBS mujoco::mujoco DEFINES LEGO_HAVE_MUJOCO=1)
+else()
+  lego_add_benchmark(bench_io)
+endif()
+

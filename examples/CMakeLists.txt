@@ -9,3 +9,5 @@ endfunction()
 
 lego_add_example(humanoid_ik)
 lego_add_example(inspect_motion)
+lego_add_example(inspect_model)
+lego_add_example(curate_robot)

@@ -20,18 +20,30 @@ lego_add_test(test_core)
 lego_add_test(test_lie)
 lego_add_test(test_kinematics)
 lego_add_test(test_ik)
-# metrics/: known cases, and numpy/scipy references through the first python3 that imports scipy
-# (a pyenv shim found first on PATH may lack it; Debian's python3-scipy lives in /usr/bin/python3).
-set(LEGO_SCIPY_PYTHON "")
-foreach(_lego_py IN ITEMS "${Python3_EXECUTABLE}" /usr/bin/python3)
-  if(_lego_py AND NOT LEGO_SCIPY_PYTHON)
-    execute_process(COMMAND "${_lego_py}" -c "import numpy, scipy.spatial, scipy.linalg"
-                    RESULT_VARIABLE _lego_py_rc OUTPUT_QUIET ERROR_QUIET)
-    if(_lego_py_rc EQUAL 0)
-      set(LEGO_SCIPY_PYTHON "${_lego_py}")
+# nn/: finite differences; and PyTorch (tests/torch_reference.py), skipped at run time when no
+# python3 that imports torch is found (LEGO_PYTHON3 first, then /usr/bin/python3, then python3).
+lego_add_test(test_nn)
+lego_add_test(test_nn_torch)
+target_compile_definitions(test_nn_torch PRIVATE LEGO_PYTHON3="${Python3_EXECUTABLE}")
+
+# lego_find_python(VAR module...): the first python3 that imports every module (a pyenv shim found first
+# on PATH may lack Debian's python3-scipy / python3-torch, which live in /usr/bin/python3), or "".
+function(lego_find_python var)
+  set(found "")
+  foreach(py IN ITEMS "${Python3_EXECUTABLE}" /usr/bin/python3)
+    if(py AND NOT found)
+      list(JOIN ARGN ", " modules)
+      execute_process(COMMAND "${py}" -c "import ${modules}" RESULT_VARIABLE rc OUTPUT_QUIET ERROR_QUIET)
+      if(rc EQUAL 0)
+        set(found "${py}")
+      endif()
     endif()
-  endif()
-endforeach()
+  endforeach()
+  set(${var} "${found}" PARENT_SCOPE)
+endfunction()
+
+# metrics/: known cases, and numpy/scipy references (skipped without scipy).
+lego_find_python(LEGO_SCIPY_PYTHON numpy scipy.spatial scipy.linalg)
 lego_add_test(test_metrics)
 lego_add_test(test_metrics_scipy ARGS -- ${LEGO_SCIPY_PYTHON})
 # opt/: VOO on standard functions against random search; minimize() evaluates batches on std::threads.
@@ -39,6 +51,22 @@ find_package(Threads REQUIRED)
 lego_add_test(test_voo LIBS Threads::Threads)
 lego_add_test(test_bvh)
 
+# io/: model files (XML, MJCF, URDF) and the MuJoCo comparison.
+lego_add_test(test_xml)
+lego_add_test(test_mjcf)
+lego_add_test(test_urdf)
+lego_add_test(test_bad_input)
+lego_add_test(test_inspect_model)
+lego_add_test(test_curation)
+if(LEGO_BUILD_EXAMPLES)
+  add_dependencies(test_inspect_model inspect_model)  # runs <build>/examples/inspect_model
+endif()
+if(TARGET mujoco::mujoco)
+  lego_add_test(test_mujoco_models LIBS mujoco::mujoco)
+  target_compile_definitions(test_mujoco_models PRIVATE LEGO_HAVE_MUJOCO=1)
+else()
+  lego_add_test(test_mujoco_models)
+endif()
 add_subdirectory(consumer)
 add_test(NAME umbrella_header_is_complete
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_umbrella.cmake)

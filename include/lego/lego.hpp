@@ -26,4 +26,14 @@
 
 #include "lego/io/bvh.hpp"
 #include "lego/io/bvh_fk.hpp"
+#include "lego/io/load_robot.hpp"
+#include "lego/io/mjcf.hpp"
 #include "lego/io/number.hpp"
+#include "lego/io/robot.hpp"
+#include "lego/io/urdf.hpp"
+#include "lego/io/xml.hpp"
+
+#include "lego/design/apose.hpp"
+#include "lego/design/auto_curate.hpp"
+#include "lego/design/curation.hpp"
+#include "lego/design/taxonomy.hpp"

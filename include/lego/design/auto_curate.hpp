@@ -1,0 +1,338 @@
+#pragma once
+// The automatic curator: proposes a Curation from an io::Robot alone (docs/curation.md).
+//  1. Candidate joints: revolute, not a mimic follower, and not named as a finger, gripper, hand
+//     closure, wheel, leg, sensor or eye joint.
+//  2. Base: the root body (the free joint's body for a floating robot), skipping world/footprint/dummy
+//     roots with one child.
+//  3. Hands: the tips of the candidate-joint tree; the left (right) hand is the tip with y > 0 (< 0)
+//     in the canonical frame with the longest candidate chain from the base; its hand body is a body
+//     rigidly attached after the tip named hand/palm/gripper/ee/tool/tcp/wrist, else the tip's body.
+//  4. Torso: the joints both hands' chains share; neck: the chain to the head (a tip named head/neck,
+//     else the highest remaining tip) minus the torso.
+//  5. Each arm's remaining chain is split by joint names (clavicle/scapula/collar, shoulder, upper arm,
+//     elbow, forearm/prosup, wrist) refined by geometry at the reference: the elbow is the elbow-named
+//     (else any) joint whose axis is most perpendicular to both the upper arm and the forearm; before
+//     it, a joint turning about the upper arm that is not named shoulder is the upper arm; after it,
+//     the first joint turning about the forearm that is not named wrist is the forearm; the rest fill
+//     the shoulder and wrist groups in order, extra joints spilling into girdle / forearm.
+//  6. Both arms take the same split when their chains have equal length (mirror consistency).
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "lego/design/apose.hpp"
+#include "lego/design/curation.hpp"
+
+namespace lego::design {
+
+namespace detail {
+
+inline std::string lower(std::string s) {
+  for (char& ch : s) ch = char(std::tolower(static_cast<unsigned char>(ch)));
+  return s;
+}
+
+inline bool contains_any(const std::string& s, std::initializer_list<const char*> words) {
+  for (const char* w : words)
+    if (s.find(w) != std::string::npos) return true;
+  return false;
+}
+
+inline bool ends_with_any(const std::string& s, std::initializer_list<const char*> words) {
+  for (const char* w : words) {
+    const std::string t(w);
+    if (s.size() >= t.size() && s.compare(s.size() - t.size(), t.size(), t) == 0) return true;
+  }
+  return false;
+}
+
+// Joints that are never curated, by name.
+inline bool excluded_joint_name(const std::string& name) {
+  const std::string s = lower(name);
+  return contains_any(s, {"finger", "thumb", "index", "middle", "ring", "pinky", "pinkie", "little", "grip", "hand",
+                          "palm", "wheel", "caster", "laser", "hokuyo", "camera", "range", "hip", "knee", "ankle",
+                          "ank_", "toe", "foot", "leg", "tarsus", "shin", "heel", "crank", "rod", "achilles", "eye",
+                          "jaw", "f_joint", "_prox", "_dist", "world", "lidar", "kinect", "sensor", "mimic"});
+}
+
+enum class NameClass { none, girdle, shoulder, upper_arm, elbow, forearm, wrist };
+
+inline NameClass name_class(const std::string& name) {
+  const std::string s = lower(name);
+  if (contains_any(s, {"clavicle", "scapula", "girdle", "collar"})) return NameClass::girdle;
+  if (contains_any(s, {"forearm", "prosup", "pronat"})) return NameClass::forearm;
+  if (contains_any(s, {"upper_arm", "upperarm", "humer", "arm_z"})) return NameClass::upper_arm;
+  if (contains_any(s, {"shoulder", "sho_"}) || ends_with_any(s, {"_s0", "_s1", "_s2"})) return NameClass::shoulder;
+  if (contains_any(s, {"elbow"}) || ends_with_any(s, {"_e0", "_e1", "_el"})) return NameClass::elbow;
+  if (contains_any(s, {"wrist"}) || ends_with_any(s, {"_w0", "_w1", "_w2"})) return NameClass::wrist;
+  return NameClass::none;
+}
+
+inline bool hand_like_body(const std::string& name) {
+  const std::string s = lower(name);
+  return contains_any(s, {"hand", "palm", "gripper", "_ee", "ee_", "tool", "tcp", "wrist", "end_effector"});
+}
+
+inline double abs_cos(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  const double n = a.norm() * b.norm();
+  return n > 0 ? std::abs(a.dot(b)) / n : 0.0;
+}
+
+// Splits one arm chain (model joint indices, root first) into the six arm groups.
+inline std::array<std::vector<int>, 6> split_arm(const io::Robot& robot, const std::vector<int>& chain,
+                                                 const Eigen::Vector3d& hand) {
+  const kinematics::Model& m = robot.model;
+  std::array<std::vector<int>, 6> groups;
+  auto at = [&](Group g) -> std::vector<int>& { return groups[int(g) - int(Group::girdle)]; };
+  if (chain.empty()) return groups;
+  std::vector<NameClass> cls;
+  for (int j : chain) cls.push_back(name_class(m.joint(j).name));
+  // Shoulder point estimate: mean anchor of the shoulder-named joints, else the first non-girdle joint.
+  Eigen::Vector3d S = Eigen::Vector3d::Zero();
+  int ns = 0;
+  for (std::size_t i = 0; i < chain.size(); ++i)
+    if (cls[i] == NameClass::shoulder) S += m.joint(chain[i]).anchor, ++ns;
+  if (ns) S /= ns;
+  else S = m.joint(chain[cls[0] == NameClass::girdle && chain.size() > 1 ? 1 : 0]).anchor;
+
+  // The elbow: among joints whose axis is perpendicular (|cos| < 0.5) to the arm segments on both
+  // sides of it (from the nearest distinct anchor before it to the nearest distinct anchor or the hand
+  // after it), the one farthest from both the first arm anchor and the hand; elbow-named joints first.
+  std::vector<Eigen::Vector3d> points;
+  for (int j : chain) points.push_back(m.joint(j).anchor);
+  points.push_back(hand);
+  const double distinct = 1e-2 * std::max((hand - points.front()).norm(), 1e-9);
+  auto perpendicularity = [&](std::size_t i) {
+    const Eigen::Vector3d& a = points[i];
+    double worst = 0;
+    for (std::size_t k = i; k-- > 0;)
+      if ((points[k] - a).norm() > distinct) {
+        worst = std::max(worst, abs_cos(m.joint(chain[i]).axis, a - points[k]));
+        break;
+      }
+    for (std::size_t k = i + 1; k < points.size(); ++k)
+      if ((points[k] - a).norm() > distinct) {
+        worst = std::max(worst, abs_cos(m.joint(chain[i]).axis, points[k] - a));
+        break;
+      }
+    return worst;
+  };
+  int elbow = -1;
+  double best = -1;
+  for (int pass = 0; pass < 3 && elbow < 0; ++pass)
+    for (std::size_t i = 1; i < chain.size(); ++i) {
+      if (pass == 0 && cls[i] != NameClass::elbow) continue;
+      if (pass == 1 && cls[i] == NameClass::wrist) continue;
+      if (pass < 2 && perpendicularity(i) >= 0.5) continue;
+      const double reach = std::min((points[i] - points.front()).norm(), (hand - points[i]).norm());
+      const double s = pass < 2 ? reach : -perpendicularity(i);
+      if (s > best) best = s, elbow = int(i);
+    }
+  if (elbow < 0) elbow = std::min<int>(3, int(chain.size()) - 1);
+  at(Group::elbow).push_back(chain[elbow]);
+  const Eigen::Vector3d E = m.joint(chain[elbow]).anchor;
+
+  // Before the elbow.
+  std::vector<int> pre;
+  for (int i = 0; i < elbow; ++i) {
+    const int j = chain[i];
+    const bool along = abs_cos(m.joint(j).axis, E - S) > 0.8;
+    if (cls[i] == NameClass::girdle && at(Group::girdle).empty()) at(Group::girdle).push_back(j);
+    else if (cls[i] == NameClass::upper_arm && at(Group::upper_arm).empty()) at(Group::upper_arm).push_back(j);
+    else if (cls[i] == NameClass::elbow && along && at(Group::upper_arm).empty()) at(Group::upper_arm).push_back(j);
+    else if (cls[i] == NameClass::none && i == elbow - 1 && along && i >= 2 && (m.joint(j).anchor - S).norm() > 0.15 * (E - S).norm() &&
+             at(Group::upper_arm).empty())
+      at(Group::upper_arm).push_back(j);
+    else pre.push_back(j);
+  }
+  // Extra shoulder-region joints: the first spills into the girdle, the last into the upper arm.
+  if (pre.size() > 3 && at(Group::girdle).empty()) {
+    at(Group::girdle).push_back(pre.front());
+    pre.erase(pre.begin());
+  }
+  if (pre.size() > 3 && at(Group::upper_arm).empty()) {
+    at(Group::upper_arm).push_back(pre.back());
+    pre.pop_back();
+  }
+  pre.resize(std::min<std::size_t>(pre.size(), 3));
+  at(Group::shoulder) = pre;
+
+  // After the elbow.
+  std::vector<int> post;
+  for (std::size_t i = elbow + 1; i < chain.size(); ++i) {
+    const int j = chain[i];
+    const bool along = abs_cos(m.joint(j).axis, hand - E) > 0.8;
+    if (at(Group::forearm).empty() && post.empty() &&
+        (cls[i] == NameClass::forearm || (along && cls[i] != NameClass::wrist && chain.size() - i >= 2)))
+      at(Group::forearm).push_back(j);
+    else post.push_back(j);
+  }
+  if (post.size() > 3 && at(Group::forearm).empty()) {
+    at(Group::forearm).push_back(post.front());
+    post.erase(post.begin());
+  }
+  post.resize(std::min<std::size_t>(post.size(), 3));
+  at(Group::wrist) = post;
+  return groups;
+}
+
+}  // namespace detail
+
+// A proposed curation of `robot` (id and file as given), without a pose; `rotation_rpy` takes the
+// file's world to the canonical frame. Throws InvalidArgument when no two arms can be found.
+inline Curation propose_curation(const io::Robot& robot, const std::string& id, const std::string& file,
+                                 const Eigen::Vector3d& rotation_rpy = Eigen::Vector3d::Zero()) {
+  const kinematics::Model& m = robot.model;
+  const int n = m.num_joints();
+  const std::string who = "automatic curation of '" + id + "' (" + robot.file + "): ";
+  const Eigen::Matrix3d R = (Eigen::AngleAxisd(rotation_rpy.z(), Eigen::Vector3d::UnitZ()) *
+                             Eigen::AngleAxisd(rotation_rpy.y(), Eigen::Vector3d::UnitY()) *
+                             Eigen::AngleAxisd(rotation_rpy.x(), Eigen::Vector3d::UnitX())).toRotationMatrix();
+  std::vector<char> kept(n, 0), follower(n, 0);
+  for (const io::Mimic& mm : robot.mimics)
+    if (mm.joint >= 0) follower[mm.joint] = 1;
+  for (int j = 0; j < n; ++j)
+    kept[j] = m.joint(j).type == kinematics::JointType::revolute && !follower[j] && !detail::excluded_joint_name(m.joint(j).name);
+
+  // Base body.
+  int base = robot.base_body;
+  for (;;) {
+    const std::string s = detail::lower(robot.bodies[base].name);
+    std::vector<int> children;
+    for (std::size_t b = 0; b < robot.bodies.size(); ++b)
+      if (robot.bodies[b].parent == base) children.push_back(int(b));
+    if (children.size() == 1 && robot.bodies[children[0]].joints.empty() &&
+        detail::contains_any(s, {"world", "footprint", "dummy"}))
+      base = children[0];
+    else break;
+  }
+  const Eigen::Vector3d base_p = R * robot.bodies[base].pose.p;
+
+  auto chain_of = [&](int j) {
+    std::vector<int> c;
+    if (j < 0) return c;
+    const auto [first, last] = m.path(j);
+    for (const int* it = first; it != last; ++it)
+      if (kept[*it]) c.push_back(*it);
+    return c;
+  };
+  // Tips: kept joints with no kept descendant.
+  std::vector<char> has_kept_child(n, 0);
+  for (int j = 0; j < n; ++j)
+    if (kept[j])
+      for (int a = m.joint(j).parent; a >= 0; a = m.joint(a).parent)
+        if (kept[a]) has_kept_child[a] = 1;
+  std::vector<int> tips;
+  for (int j = 0; j < n; ++j)
+    if (kept[j] && !has_kept_child[j]) tips.push_back(j);
+
+  double scale = 0;
+  for (int t : tips) scale = std::max(scale, (R * m.joint(t).anchor - base_p).norm());
+  const double eps = 0.05 * scale;
+  int tip[2] = {-1, -1};
+  for (int t : tips) {
+    const double y = (R * m.joint(t).anchor - base_p).y();
+    const int side = y > eps ? 0 : y < -eps ? 1 : -1;
+    if (side < 0) continue;
+    const std::size_t len = chain_of(t).size();
+    if (tip[side] < 0 || len > chain_of(tip[side]).size() ||
+        (len == chain_of(tip[side]).size() && std::abs(y) > std::abs((R * m.joint(tip[side]).anchor - base_p).y())))
+      tip[side] = t;
+  }
+  if (tip[0] < 0 || tip[1] < 0) throw InvalidArgument(who + "could not find a joint chain on each side (left y > 0, right y < 0)");
+
+  Curation c;
+  c.robot = id;
+  c.file = file;
+  c.base = robot.bodies[base].name;
+  c.rotation_rpy = rotation_rpy;
+  const std::vector<int> chains[2] = {chain_of(tip[0]), chain_of(tip[1])};
+  std::size_t common = 0;
+  while (common < chains[0].size() && common < chains[1].size() && chains[0][common] == chains[1][common]) ++common;
+  std::vector<int> torso(chains[0].begin(), chains[0].begin() + common);
+  if (torso.size() > 6) torso.erase(torso.begin(), torso.end() - 6);
+  for (int j : torso) c.torso.push_back(m.joint(j).name);
+
+  // Hand bodies.
+  Eigen::Vector3d hand_p[2];
+  for (int s = 0; s < 2; ++s) {
+    const int tb = robot.sources[tip[s]].body;
+    int hand = tb;
+    for (std::size_t b = 0; b < robot.bodies.size(); ++b) {
+      if (robot.bodies[b].carrier != tip[s] || !detail::hand_like_body(robot.bodies[b].name)) continue;
+      hand = int(b);
+      break;
+    }
+    c.arms[s].hand = robot.bodies[hand].name;
+    hand_p[s] = robot.bodies[hand].pose.p;
+  }
+
+  // Neck.
+  int head = -1;
+  double head_z = -1e300;
+  for (int t : tips) {
+    if (t == tip[0] || t == tip[1]) continue;
+    const std::vector<int> ch = chain_of(t);
+    if (ch.size() < common || !std::equal(torso.begin(), torso.end(), ch.begin() + (common - torso.size()))) continue;
+    bool named = false;
+    for (int j : ch)
+      if (detail::contains_any(detail::lower(m.joint(j).name), {"head", "neck"})) named = true;
+    const double z = (R * m.joint(t).anchor).z() + (named ? 1e6 : 0);
+    if (z > head_z) head_z = z, head = t;
+  }
+  if (head >= 0) {
+    for (int j : chain_of(head))
+      if (std::find(torso.begin(), torso.end(), j) == torso.end() &&
+          std::find(chains[0].begin(), chains[0].end(), j) == chains[0].end() &&
+          std::find(chains[1].begin(), chains[1].end(), j) == chains[1].end() && c.neck.size() < 4)
+        c.neck.push_back(m.joint(j).name);
+  }
+
+  // Arms.
+  std::array<std::vector<int>, 6> split[2];
+  std::vector<int> arm[2];
+  for (int s = 0; s < 2; ++s) {
+    arm[s].assign(chains[s].begin() + common, chains[s].end());
+    split[s] = detail::split_arm(robot, arm[s], hand_p[s]);
+  }
+  if (arm[0].size() == arm[1].size()) {
+    // Mirror consistency: the right arm takes the left arm's split by chain position.
+    for (int g = 0; g < 6; ++g) {
+      split[1][g].clear();
+      for (int j : split[0][g]) {
+        const std::size_t i = std::find(arm[0].begin(), arm[0].end(), j) - arm[0].begin();
+        split[1][g].push_back(arm[1][i]);
+      }
+    }
+  }
+  for (int s = 0; s < 2; ++s)
+    for (int g = 0; g < 6; ++g)
+      for (int j : split[s][g]) c.arms[s].groups[g].push_back(m.joint(j).name);
+  c.note = "automatic curation";
+  return c;
+}
+
+// The proposed curation with its A-pose solved (the <pose> entries filled).
+inline Curation auto_curate(const io::Robot& robot, const std::string& id, const std::string& file,
+                            const Eigen::Vector3d& rotation_rpy = Eigen::Vector3d::Zero()) {
+  Curation c = propose_curation(robot, id, file, rotation_rpy);
+  const CuratedRobot r = resolve(c, robot);
+  c.pose = apose_entries(r, solve_apose(r).q);
+  return c;
+}
+
+// Per-group agreement of two curations of one robot: for every full-layout group (torso, neck, then
+// girdle .. wrist of the left and of the right arm), whether both list the same joints in the same order.
+inline std::array<bool, 14> group_agreement(const Curation& a, const Curation& b) {
+  std::array<bool, 14> same{};
+  int k = 0;
+  same[k++] = a.torso == b.torso;
+  same[k++] = a.neck == b.neck;
+  for (Side s : {Side::left, Side::right})
+    for (int g = int(Group::girdle); g <= int(Group::wrist); ++g) same[k++] = a.group(Group(g), s) == b.group(Group(g), s);
+  return same;
+}
+
+}  // namespace lego::design

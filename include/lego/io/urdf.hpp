@@ -1,0 +1,224 @@
+#pragma once
+// URDF → Robot: links and joints (revolute, continuous, prismatic, fixed), origins (xyz, fixed-axis
+// rpy: R = Rz(yaw) Ry(pitch) Rx(roll)), axes (default 1 0 0, normalised), limits, mimic records.
+// Only direct children <link>/<joint> of <robot> are read, so xacro leftovers, <gazebo>,
+// <transmission> (whose <joint> children are not joints) and vendor elements are skipped.
+// Fixed joints are merged: their child link is a body carried by the parent's last joint.
+#include <cmath>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "lego/core/scalar.hpp"
+#include "lego/io/robot.hpp"
+#include "lego/io/xml.hpp"
+
+namespace lego::io {
+
+namespace urdf::detail {
+
+using xml::Attribute;
+using xml::Element;
+using Vec3 = Vector3<double>;
+
+struct JointRecord {
+  const Element* element;
+  std::string name, type;
+  int parent = -1, child = -1;  // link indices
+  SE3Tpl<double> origin;        // child link frame in the parent link frame
+  Vec3 axis = Vec3::UnitX();
+  bool limited = false;
+  double lower = 0, upper = 0;
+  const Element* mimic = nullptr;
+};
+
+inline const Attribute& required(const Element& e, const char* name) {
+  const Attribute* a = e.attribute(name);
+  if (!a) e.fail(std::string("expected a '") + name + "' attribute");
+  return *a;
+}
+
+// <origin xyz rpy> as a transform (identity when absent).
+inline SE3Tpl<double> origin(const Element* o) {
+  SE3Tpl<double> T;
+  if (!o) return T;
+  if (const Attribute* a = o->attribute("xyz")) o->numbers(*a, T.p.data(), 3);
+  if (const Attribute* a = o->attribute("rpy")) {
+    double r[3];
+    o->numbers(*a, r, 3);
+    T.R = (Eigen::AngleAxisd(r[2], Vec3::UnitZ()) * Eigen::AngleAxisd(r[1], Vec3::UnitY()) *
+           Eigen::AngleAxisd(r[0], Vec3::UnitX()))
+              .toRotationMatrix();
+  }
+  return T;
+}
+
+inline Robot read(const xml::Document& doc) {
+  const Element& root = doc.root();
+  if (root.name() != "robot") root.fail("expected the root element <robot> of a URDF file");
+  RobotBuilder builder;
+  Robot& robot = builder.robot();
+  robot.name = std::string(root.value_or("name", ""));
+  robot.file = doc.file();
+
+  std::vector<const Element*> links;
+  std::unordered_map<std::string_view, int> link_index;
+  std::vector<JointRecord> joints;
+  std::unordered_map<std::string_view, int> joint_index;
+  for (const Element& e : xml::children(root)) {
+    if (e.name() == "link") {
+      const Attribute& name = required(e, "name");
+      if (!link_index.emplace(name.value, int(links.size())).second)
+        e.fail(name, "duplicate link '" + std::string(name.value) + "'");
+      links.push_back(&e);
+    } else if (e.name() == "joint") {
+      JointRecord J;
+      J.element = &e;
+      const Attribute& name = required(e, "name");
+      J.name = std::string(name.value);
+      J.type = std::string(required(e, "type").value);
+      if (!joint_index.emplace(name.value, int(joints.size())).second)
+        e.fail(name, "duplicate joint '" + J.name + "'");
+      joints.push_back(std::move(J));
+    }
+  }
+  if (links.empty()) root.fail("expected at least one <link>");
+
+  // Resolve each joint's links, type, origin, axis and limits.
+  std::vector<int> parent_joint(links.size(), -1);
+  for (std::size_t j = 0; j < joints.size(); ++j) {
+    JointRecord& J = joints[j];
+    const Element& e = *J.element;
+    const Attribute* type = e.attribute("type");
+    if (J.type != "revolute" && J.type != "continuous" && J.type != "prismatic" && J.type != "fixed") {
+      if (J.type == "floating" || J.type == "planar")
+        e.fail(*type, "joint type '" + J.type + "' is not supported (lego reads revolute, continuous, prismatic, fixed)");
+      e.fail(*type, "unknown joint type '" + J.type + "' (expected revolute, continuous, prismatic or fixed)");
+    }
+    for (const char* which : {"parent", "child"}) {
+      const Element* c = e.child(which);
+      if (!c) e.fail(std::string("joint '") + J.name + "': expected a <" + which + " link=...> element");
+      const Attribute& link = required(*c, "link");
+      const auto it = link_index.find(link.value);
+      if (it == link_index.end())
+        c->fail(link, std::string("joint '") + J.name + "': " + which + " link '" + std::string(link.value) +
+                          "' is not defined");
+      (which[0] == 'p' ? J.parent : J.child) = it->second;
+    }
+    if (J.parent == J.child) e.fail("joint '" + J.name + "': parent and child are the same link");
+    if (parent_joint[J.child] >= 0)
+      e.fail("link '" + std::string(links[J.child]->value_or("name", "")) + "' is the child of both joint '" +
+             joints[parent_joint[J.child]].name + "' and joint '" + J.name + "'");
+    parent_joint[J.child] = int(j);
+    J.origin = origin(e.child("origin"));
+    // Fixed joints ignore their axis (exporters write "0 0 0" there).
+    if (const Element* a = J.type == "fixed" ? nullptr : e.child("axis")) {
+      if (const Attribute* xyz = a->attribute("xyz")) {
+        a->numbers(*xyz, J.axis.data(), 3);
+        const double n = J.axis.norm();
+        if (!(n > ScalarTraits<double>::dummy_precision()) || !std::isfinite(n))
+          a->fail(*xyz, "expected a non-zero axis (of representable length)");
+        J.axis /= n;
+      }
+    }
+    if (J.type == "continuous") {
+      // No limits; a <limit> there only gives the range recorded in JointSource.
+      if (const Element* limit = e.child("limit")) {
+        J.lower = limit->number_or("lower", 0);
+        J.upper = limit->number_or("upper", 0);
+      }
+    } else if (J.type == "revolute" || J.type == "prismatic") {
+      const Element* limit = e.child("limit");
+      if (!limit) e.fail("joint '" + J.name + "' of type " + J.type + ": expected a <limit> element");
+      J.lower = limit->number_or("lower", 0);
+      J.upper = limit->number_or("upper", 0);
+      if (J.lower > J.upper) limit->fail("joint '" + J.name + "': expected lower <= upper");
+      // lower = upper = 0 means "no limits" to exporters (SolidWorks) and to MuJoCo's importer.
+      J.limited = !(J.lower == 0 && J.upper == 0);
+    }
+    J.mimic = e.child("mimic");
+  }
+
+  // One root; every link reachable from it (otherwise the joints form a cycle).
+  std::vector<int> roots;
+  for (std::size_t l = 0; l < links.size(); ++l)
+    if (parent_joint[l] < 0) roots.push_back(int(l));
+  if (roots.size() > 1) {
+    std::string names;
+    for (std::size_t k = 0; k < roots.size() && k < 8; ++k)
+      names += (k ? ", '" : "'") + std::string(links[roots[k]]->value_or("name", "")) + "'";
+    if (roots.size() > 8) names += ", ...";
+    links[roots[1]]->fail("expected one root link, found " + std::to_string(roots.size()) + ": " + names);
+  }
+  if (roots.empty()) root.fail("expected a root link, but every link is a joint's child (the joints form a cycle)");
+
+  // Children lists in file order, then a depth-first walk from the root.
+  std::vector<std::vector<int>> child_joints(links.size());
+  for (std::size_t j = 0; j < joints.size(); ++j) child_joints[joints[j].parent].push_back(int(j));
+  std::vector<int> link_body(links.size(), -1);
+  struct Item {
+    int link, joint;  // joint = the joint leading to link (-1 for the root)
+  };
+  std::vector<Item> stack{{roots[0], -1}};
+  std::vector<int> model_joint(joints.size(), -1);
+  while (!stack.empty()) {
+    const Item it = stack.back();
+    stack.pop_back();
+    const Element& link = *links[it.link];
+    SE3Tpl<double> pose;
+    int parent_body = -1;
+    if (it.joint >= 0) {
+      const JointRecord& J = joints[it.joint];
+      parent_body = link_body[J.parent];
+      pose = robot.bodies[parent_body].pose * J.origin;
+    }
+    const int b = builder.add_body(std::string(link.value_or("name", "")), parent_body, pose, link.location().line);
+    link_body[it.link] = b;
+    if (it.joint >= 0 && joints[it.joint].type != "fixed") {
+      const JointRecord& J = joints[it.joint];
+      kinematics::Joint K;
+      K.name = J.name;
+      K.type = J.type == "prismatic" ? kinematics::JointType::prismatic : kinematics::JointType::revolute;
+      K.axis = pose.R * J.axis;
+      K.anchor = pose.p;
+      K.limited = J.limited;
+      if (J.limited) {
+        K.lower = J.lower;
+        K.upper = J.upper;
+      }
+      model_joint[it.joint] = builder.add_joint(b, std::move(K), {-1, doc.file(), J.element->location().line, -1, J.lower, J.upper});
+    }
+    // Push in reverse so children are visited in file order.
+    const auto& kids = child_joints[it.link];
+    for (auto k = kids.rbegin(); k != kids.rend(); ++k) stack.push_back({joints[*k].child, *k});
+  }
+  for (std::size_t l = 0; l < links.size(); ++l)
+    if (link_body[l] < 0)
+      links[l]->fail("link '" + std::string(links[l]->value_or("name", "")) +
+                     "' is not reachable from the root link: the joints form a cycle");
+
+  for (std::size_t j = 0; j < joints.size(); ++j) {
+    const JointRecord& J = joints[j];
+    if (!J.mimic) continue;
+    const Attribute& leader = required(*J.mimic, "joint");
+    const auto it = joint_index.find(leader.value);
+    if (it == joint_index.end() || model_joint[it->second] < 0)
+      J.mimic->fail(leader, "mimic joint '" + std::string(leader.value) + "' is not a moving joint of this robot");
+    if (model_joint[j] < 0) continue;  // a fixed joint mimicking another moves nothing
+    robot.mimics.push_back({model_joint[j], model_joint[it->second], J.mimic->number_or("multiplier", 1),
+                            J.mimic->number_or("offset", 0)});
+  }
+  return builder.finish();
+}
+
+}  // namespace urdf::detail
+
+// Loads the URDF file at `path`. Throws ParseError.
+inline Robot load_urdf(const std::string& path) { return urdf::detail::read(xml::load(path)); }
+
+// Parses URDF text held in memory; `file` names it in errors.
+inline Robot parse_urdf(std::string_view text, const std::string& file = "<memory>") {
+  return urdf::detail::read(xml::parse(text, file));
+}
+
+}  // namespace lego::io

@@ -1,0 +1,4 @@
+<mujoco>
+  <compiler angle="grad"/>
+  <worldbody><body/></worldbody>
+</mujoco>

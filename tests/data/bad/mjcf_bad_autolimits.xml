@@ -1,0 +1,4 @@
+<mujoco>
+  <compiler autolimits="yes"/>
+  <worldbody><body/></worldbody>
+</mujoco>

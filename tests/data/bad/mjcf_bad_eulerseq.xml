@@ -1,0 +1,4 @@
+<mujoco>
+  <compiler eulerseq="xyw"/>
+  <worldbody><body/></worldbody>
+</mujoco>

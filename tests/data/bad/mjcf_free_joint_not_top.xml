@@ -1,0 +1,9 @@
+<mujoco>
+  <worldbody>
+    <body>
+      <body>
+        <freejoint/>
+      </body>
+    </body>
+  </worldbody>
+</mujoco>

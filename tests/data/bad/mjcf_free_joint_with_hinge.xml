@@ -1,0 +1,8 @@
+<mujoco>
+  <worldbody>
+    <body>
+      <freejoint/>
+      <joint/>
+    </body>
+  </worldbody>
+</mujoco>

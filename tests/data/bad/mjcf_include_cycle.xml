@@ -1,0 +1,7 @@
+<mujoco>
+  <worldbody>
+    <body>
+      <include file="mjcf_include_cycle.xml"/>
+    </body>
+  </worldbody>
+</mujoco>

@@ -1,0 +1,5 @@
+<mujoco>
+  <worldbody>
+    <include/>
+  </worldbody>
+</mujoco>

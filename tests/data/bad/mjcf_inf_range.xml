@@ -1,0 +1,7 @@
+<mujoco>
+  <worldbody>
+    <body>
+      <joint range="-inf inf"/>
+    </body>
+  </worldbody>
+</mujoco>

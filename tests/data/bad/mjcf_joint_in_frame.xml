@@ -1,0 +1,9 @@
+<mujoco>
+  <worldbody>
+    <body>
+      <frame>
+        <joint/>
+      </frame>
+    </body>
+  </worldbody>
+</mujoco>

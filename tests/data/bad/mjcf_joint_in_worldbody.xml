@@ -1,0 +1,6 @@
+<mujoco>
+  <worldbody>
+    <joint/>
+    <body/>
+  </worldbody>
+</mujoco>

@@ -1,0 +1,8 @@
+<mujoco>
+  <default>
+    <default>
+      <joint/>
+    </default>
+  </default>
+  <worldbody><body/></worldbody>
+</mujoco>

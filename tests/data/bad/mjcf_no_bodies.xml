@@ -1,0 +1,3 @@
+<mujoco model="empty">
+  <worldbody/>
+</mujoco>

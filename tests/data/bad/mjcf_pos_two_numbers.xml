@@ -1,0 +1,5 @@
+<mujoco>
+  <worldbody>
+    <body pos="0 1"/>
+  </worldbody>
+</mujoco>

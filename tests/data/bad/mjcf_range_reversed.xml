@@ -1,0 +1,7 @@
+<mujoco>
+  <worldbody>
+    <body>
+      <joint range="1 -1"/>
+    </body>
+  </worldbody>
+</mujoco>

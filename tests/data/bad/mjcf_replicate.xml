@@ -1,0 +1,5 @@
+<mujoco>
+  <worldbody>
+    <replicate count="2"><body/></replicate>
+  </worldbody>
+</mujoco>

@@ -1,0 +1,5 @@
+<mujoco>
+  <worldbody>
+    <body childclass="arm"/>
+  </worldbody>
+</mujoco>

@@ -1,0 +1,7 @@
+<mujoco>
+  <worldbody>
+    <body>
+      <joint type="screw"/>
+    </body>
+  </worldbody>
+</mujoco>

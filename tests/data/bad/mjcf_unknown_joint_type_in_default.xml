@@ -1,0 +1,8 @@
+<mujoco>
+  <default>
+    <joint type="cardan"/>
+  </default>
+  <worldbody>
+    <body><joint/></body>
+  </worldbody>
+</mujoco>

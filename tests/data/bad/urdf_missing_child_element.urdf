@@ -1,0 +1,6 @@
+<robot name="r">
+  <link name="a"/>
+  <joint name="j" type="fixed">
+    <parent link="a"/>
+  </joint>
+</robot>

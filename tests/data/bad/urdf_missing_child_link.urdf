@@ -1,0 +1,7 @@
+<robot name="r">
+  <link name="a"/>
+  <joint name="j" type="fixed">
+    <parent link="a"/>
+    <child link="b"/>
+  </joint>
+</robot>

@@ -1,0 +1,7 @@
+<robot name="r">
+  <link name="b"/>
+  <joint name="j" type="fixed">
+    <parent link="a"/>
+    <child link="b"/>
+  </joint>
+</robot>

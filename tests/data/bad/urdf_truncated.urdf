@@ -1,0 +1,5 @@
+<robot name="r">
+  <link name="a"/>
+  <joint name="j" type="fixed">
+    <parent link="a"/>
+    <child li

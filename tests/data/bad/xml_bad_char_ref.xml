@@ -1,0 +1,3 @@
+<mujoco>
+  <worldbody name="&#x110000;"/>
+</mujoco>

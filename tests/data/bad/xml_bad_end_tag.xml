@@ -1,0 +1,2 @@
+<robot>
+</robot extra="1">

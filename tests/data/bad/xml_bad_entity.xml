@@ -1,0 +1,5 @@
+<mujoco>
+  <worldbody>
+    <body name="a&nbsp;b"/>
+  </worldbody>
+</mujoco>

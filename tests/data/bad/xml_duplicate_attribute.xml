@@ -1,0 +1,5 @@
+<mujoco>
+  <worldbody>
+    <body name="a" name="b"/>
+  </worldbody>
+</mujoco>

@@ -1,0 +1,3 @@
+<mujoco model="t">
+  <worldbody>
+    <body name="a">

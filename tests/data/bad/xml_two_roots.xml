@@ -1,0 +1,2 @@
+<mujoco/>
+<mujoco/>

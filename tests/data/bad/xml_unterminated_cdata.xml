@@ -1,0 +1,3 @@
+<robot>
+<![CDATA[ never closed
+</robot>

@@ -1,0 +1,4 @@
+<mujoco>
+  <!-- comment never closed
+  <worldbody/>
+</mujoco>

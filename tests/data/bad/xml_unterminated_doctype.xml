@@ -1,0 +1,2 @@
+<!DOCTYPE robot [
+<!ELEMENT robot ANY>

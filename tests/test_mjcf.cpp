@@ -1,0 +1,280 @@
+#define BOOST_TEST_MODULE mjcf
+#include <boost/test/unit_test.hpp>
+
+// io/mjcf.hpp on small inline documents, in the style of Pinocchio's MJCF tests: orientation
+// conversions against textbook rotations, compiler angle / eulerseq / autolimits (and several
+// <compiler> merging), default classes, childclass, ref, frames, includes, free and ball joints.
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "lego/io/mjcf.hpp"
+#include "lego/kinematics/fk.hpp"
+
+namespace {
+
+using lego::io::parse_mjcf;
+using lego::io::Robot;
+using Eigen::AngleAxisd;
+using Eigen::Matrix3d;
+using Eigen::Vector3d;
+const double pi = lego::ScalarTraits<double>::pi();
+const double tol = 1e-12;
+
+// A one-body robot whose body carries `orientation`, under `compiler`.
+Robot one_body(const std::string& orientation, const std::string& compiler = "") {
+  return parse_mjcf("<mujoco>" + compiler + "<worldbody><body name='b' " + orientation +
+                        "><joint name='j' axis='1 0 0'/></body></worldbody></mujoco>",
+                    "inline.xml");
+}
+Matrix3d body_rotation(const Robot& r) { return r.bodies[0].pose.R; }
+
+lego::ParseError error_of(const std::string& text) {
+  try {
+    parse_mjcf(text, "bad.xml");
+  } catch (const lego::ParseError& e) {
+    return e;
+  }
+  BOOST_FAIL("expected a ParseError");
+  throw;
+}
+
+std::string write(const std::string& name, const std::string& text) {
+  const std::string dir = std::string(LEGO_BINARY_DIR) + "/test_mjcf_files";
+  std::filesystem::create_directories(dir + "/sub");
+  std::ofstream(dir + "/" + name) << text;
+  return dir + "/" + name;
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(every_orientation_form_gives_the_same_rotation) {
+  // Rz(90°): x → y, y → -x.
+  const Matrix3d Rz = AngleAxisd(pi / 2, Vector3d::UnitZ()).toRotationMatrix();
+  const double h = std::sqrt(0.5);
+  const std::string forms[] = {"quat='" + std::to_string(h) + " 0 0 " + std::to_string(h) + "'",
+                               "axisangle='0 0 1 90'", "euler='0 0 90'", "xyaxes='0 1 0 -1 0 0'",
+                               "quat='2 0 0 2'" /* normalised */, "axisangle='0 0 5 90'"};
+  for (const std::string& f : forms) BOOST_TEST((body_rotation(one_body(f)) - Rz).norm() < 1e-6, f);
+  // axisangle in radians under angle="radian".
+  BOOST_TEST((body_rotation(one_body("axisangle='0 0 1 1.5707963267948966'", "<compiler angle='radian'/>")) - Rz).norm() < tol);
+  // zaxis: the shortest rotation taking z to the given direction: z → x is +90° about y.
+  const Matrix3d Ry = AngleAxisd(pi / 2, Vector3d::UnitY()).toRotationMatrix();
+  BOOST_TEST((body_rotation(one_body("zaxis='1 0 0'")) - Ry).norm() < tol);
+  BOOST_TEST((body_rotation(one_body("zaxis='0 0 1'")) - Matrix3d::Identity()).norm() < tol);
+  BOOST_TEST((body_rotation(one_body("zaxis='0 0 -1'")) * Vector3d::UnitZ() + Vector3d::UnitZ()).norm() < tol);
+  // xyaxes orthogonalises y against x.
+  BOOST_TEST((body_rotation(one_body("xyaxes='1 0 0 1 1 0'")) - Matrix3d::Identity()).norm() < tol);
+  // Two orientations on one element are an error, as in MuJoCo.
+  BOOST_CHECK_THROW(one_body("quat='1 0 0 0' euler='0 0 0'"), lego::ParseError);
+}
+
+BOOST_AUTO_TEST_CASE(eulerseq_lower_is_intrinsic_upper_is_extrinsic) {
+  const double a = 0.3, b = -0.7, c = 1.1;
+  const std::string euler = "euler='0.3 -0.7 1.1'";
+  const Matrix3d X = AngleAxisd(a, Vector3d::UnitX()).toRotationMatrix();
+  const Matrix3d Y = AngleAxisd(b, Vector3d::UnitY()).toRotationMatrix();
+  const Matrix3d Z = AngleAxisd(c, Vector3d::UnitZ()).toRotationMatrix();
+  const auto R = [&](const std::string& seq) {
+    return body_rotation(one_body(euler, "<compiler angle='radian' eulerseq='" + seq + "'/>"));
+  };
+  BOOST_TEST((R("xyz") - X * Y * Z).norm() < tol);  // moving axes: post-multiply
+  BOOST_TEST((R("XYZ") - Z * Y * X).norm() < tol);  // fixed axes: pre-multiply
+  BOOST_TEST((R("zyx") - AngleAxisd(a, Vector3d::UnitZ()) * AngleAxisd(b, Vector3d::UnitY()) *
+                             AngleAxisd(c, Vector3d::UnitX()).toRotationMatrix()).norm() < tol);
+  // Mixed case: x intrinsic, Y extrinsic, z intrinsic.
+  BOOST_TEST((R("xYz") - Y * X * Z).norm() < tol);
+  BOOST_CHECK_THROW(R("xyw"), lego::ParseError);
+  // The default sequence is xyz and the default unit degree.
+  BOOST_TEST((body_rotation(one_body("euler='30 0 0'")) - AngleAxisd(pi / 6, Vector3d::UnitX()).toRotationMatrix()).norm() < tol);
+}
+
+BOOST_AUTO_TEST_CASE(several_compilers_merge) {
+  const Robot r = one_body("euler='0.3 0 0.2'",
+                           "<compiler angle='radian'/><compiler eulerseq='ZYX'/><compiler meshdir='x'/>");
+  // ZYX, fixed axes: Z by 0.3 first, then X by 0.2 about the world x: R = Rx(0.2) Rz(0.3).
+  const Matrix3d expected = AngleAxisd(0.2, Vector3d::UnitX()) * AngleAxisd(0.3, Vector3d::UnitZ()).toRotationMatrix();
+  BOOST_TEST((body_rotation(r) - expected).norm() < tol);
+}
+
+BOOST_AUTO_TEST_CASE(joint_pos_axis_range_limited_ref) {
+  const Robot r = parse_mjcf(R"(<mujoco><worldbody>
+      <body name='a' pos='1 0 0' euler='0 0 90'>
+        <joint name='h' pos='0 0.5 0' axis='0 0 2' range='-90 45' ref='30'/>
+        <body name='s' pos='0 1 0'><joint name='s' type='slide' axis='1 0 0' range='-0.1 0.2'/></body>
+        <body name='u' pos='0 0 1'><joint name='u' limited='false' range='-1 1'/></body>
+        <body name='z' pos='0 0 1'><joint name='z' range='0 0'/></body>
+      </body></worldbody></mujoco>)",
+                             "inline.xml");
+  BOOST_TEST_REQUIRE(r.model.num_joints() == 4);
+  const auto& h = r.model.joint(0);
+  BOOST_TEST((h.axis - Vector3d::UnitZ()).norm() < tol);
+  BOOST_TEST((h.anchor - Vector3d(0.5, 0, 0)).norm() < 1e-12);  // body rotated 90° about z
+  BOOST_TEST(h.limited);
+  BOOST_TEST(std::abs(h.lower + pi / 2) < tol);
+  BOOST_TEST(std::abs(h.upper - pi / 4) < tol);
+  BOOST_TEST(std::abs(h.reference - pi / 6) < tol);
+  const auto& s = r.model.joint(1);
+  BOOST_TEST((s.type == lego::kinematics::JointType::prismatic));
+  BOOST_TEST((s.axis - Vector3d::UnitY()).norm() < tol);
+  BOOST_TEST(s.lower == -0.1);  // slide ranges are lengths, never converted
+  BOOST_TEST(s.upper == 0.2);
+  BOOST_TEST(!r.model.joint(2).limited);
+  BOOST_TEST(!r.model.joint(3).limited);  // autolimits: range "0 0" is MuJoCo's "no range"
+  // At q = ref the world is as written; moving h by +60° from ref turns the child about z.
+  lego::kinematics::Data d(r.model);
+  Eigen::VectorXd q = r.model.reference_configuration();
+  q[0] += pi / 3;
+  lego::kinematics::fk(r.model, d, q);
+  const Vector3d expected = Vector3d(0.5, 0, 0) + AngleAxisd(pi / 3, Vector3d::UnitZ()) * (Vector3d(0, 0, 0) - Vector3d(0.5, 0, 0));
+  BOOST_TEST((d.anchor.col(1) - expected).norm() < 1e-12);
+  // autolimits="false": a range alone leaves the joint free.
+  const Robot off = parse_mjcf("<mujoco><compiler autolimits='false'/><worldbody><body><joint range='-1 1'/>"
+                               "</body></worldbody></mujoco>", "inline.xml");
+  BOOST_TEST(!off.model.joint(0).limited);
+}
+
+BOOST_AUTO_TEST_CASE(default_classes_childclass_and_class) {
+  const Robot r = parse_mjcf(R"(<mujoco><compiler angle='radian'/>
+      <default>
+        <joint axis='0 1 0' range='-1 1'/>
+        <default class='arm'>
+          <joint range='-2 2'/>
+          <default class='wrist'><joint axis='1 0 0' type='slide'/></default>
+        </default>
+      </default>
+      <worldbody>
+        <body name='base'><joint name='root'/>
+          <body name='arm' childclass='arm'>
+            <joint name='a1'/>
+            <joint name='a2' range='-3 3'/>
+            <joint name='w' class='wrist'/>
+            <body name='hand'><joint name='h'/></body>
+            <body name='other' childclass='wrist'><joint name='o' class='main'/></body>
+          </body>
+        </body>
+      </worldbody></mujoco>)",
+                             "inline.xml");
+  const auto& m = r.model;
+  const auto J = [&](const char* n) { return m.joint(m.find_joint(n)); };
+  BOOST_TEST((J("root").axis - Vector3d::UnitY()).norm() < tol);  // main class
+  BOOST_TEST(J("root").upper == 1.0);
+  BOOST_TEST(J("a1").upper == 2.0);                                 // childclass
+  BOOST_TEST((J("a1").axis - Vector3d::UnitY()).norm() < tol);      // inherited from main
+  BOOST_TEST(J("a2").upper == 3.0);                                 // own attribute wins
+  BOOST_TEST((J("w").type == lego::kinematics::JointType::prismatic));  // explicit class
+  BOOST_TEST((J("w").axis - Vector3d::UnitX()).norm() < tol);
+  BOOST_TEST(J("w").upper == 2.0);                                  // wrist inherits arm's range
+  BOOST_TEST(J("h").upper == 2.0);                                  // childclass reaches grandchildren
+  BOOST_TEST((J("h").type == lego::kinematics::JointType::revolute));
+  BOOST_TEST((J("o").type == lego::kinematics::JointType::revolute));  // class='main' overrides childclass
+  BOOST_CHECK_THROW(parse_mjcf("<mujoco><worldbody><body><joint class='nope'/></body></worldbody></mujoco>", "x.xml"),
+                    lego::ParseError);
+}
+
+BOOST_AUTO_TEST_CASE(frames_compose_into_their_children) {
+  const Robot r = parse_mjcf(R"(<mujoco><compiler angle='radian'/><worldbody>
+      <body name='a'>
+        <frame pos='1 0 0' axisangle='0 0 1 1.5707963267948966'>
+          <frame pos='0 1 0'><body name='b' pos='1 0 0'><joint name='j' axis='1 0 0'/></body></frame>
+        </frame>
+      </body></worldbody></mujoco>)",
+                             "inline.xml");
+  // World position of b: (1,0,0) + Rz90 ((0,1,0) + (1,0,0)) = (0, 1, 0).
+  const auto& b = r.bodies[r.find_body("b")];
+  BOOST_TEST((b.pose.p - Vector3d(0, 1, 0)).norm() < 1e-12);
+  BOOST_TEST((r.model.joint(0).axis - Vector3d::UnitY()).norm() < 1e-12);
+  BOOST_TEST(b.parent == r.find_body("a"));
+}
+
+BOOST_AUTO_TEST_CASE(joints_of_a_body_come_before_its_children) {
+  const Robot r = parse_mjcf("<mujoco><worldbody><body name='a'><body name='c'><joint name='cj'/></body>"
+                             "<joint name='aj'/><joint name='aj2' axis='1 0 0'/></body></worldbody></mujoco>",
+                             "inline.xml");
+  BOOST_TEST(r.model.joint(0).name == "aj");
+  BOOST_TEST(r.model.joint(1).name == "aj2");
+  BOOST_TEST(r.model.joint(1).parent == 0);  // a body's second joint moves with its first
+  BOOST_TEST(r.model.joint(2).name == "cj");
+  BOOST_TEST(r.model.joint(2).parent == 1);
+  BOOST_TEST(r.bodies[1].carrier == 2);
+  BOOST_TEST(r.model.frame(r.model.find_frame("a")).joint == 1);
+}
+
+BOOST_AUTO_TEST_CASE(free_and_ball_joints) {
+  const Robot r = parse_mjcf(R"(<mujoco><worldbody>
+      <body name='pelvis' pos='0 0 1'><freejoint name='root'/>
+        <body name='rod' pos='0 0 -0.5'><joint name='ball' type='ball' axis='0 1 0' pos='0 0 0.1'/></body>
+      </body></worldbody></mujoco>)",
+                             "inline.xml");
+  BOOST_TEST(r.floating_base);
+  BOOST_TEST(r.free_joint == "root");
+  BOOST_TEST(r.bodies[r.base_body].name == "pelvis");
+  BOOST_TEST_REQUIRE(r.model.num_joints() == 3);
+  BOOST_TEST(r.model.joint(0).name == "ball");
+  BOOST_TEST(r.model.joint(1).name == "ball_1");
+  BOOST_TEST(r.model.joint(2).name == "ball_2");
+  Matrix3d axes;
+  for (int k = 0; k < 3; ++k) {
+    axes.col(k) = r.model.joint(k).axis;
+    BOOST_TEST((r.model.joint(k).anchor - Vector3d(0, 0, 0.6)).norm() < tol);
+    BOOST_TEST(!r.model.joint(k).limited);
+    BOOST_TEST(r.sources[k].ball_component == k);
+  }
+  BOOST_TEST((axes.col(0) - Vector3d::UnitY()).norm() < tol);
+  BOOST_TEST((axes.transpose() * axes - Matrix3d::Identity()).norm() < tol);
+  BOOST_TEST(axes.determinant() > 0);
+  // A free joint below the top level is an error, as in MuJoCo.
+  BOOST_CHECK_THROW(parse_mjcf("<mujoco><worldbody><body><body><freejoint/></body></body></worldbody></mujoco>", "x.xml"),
+                    lego::ParseError);
+}
+
+BOOST_AUTO_TEST_CASE(includes_resolve_against_the_main_file) {
+  write("sub/body.xml", "<mujoco><joint name='inc' axis='0 1 0'/><body name='leaf' pos='0 0 1'/></mujoco>");
+  write("sub/defaults.xml", "<mujoco><compiler angle='radian'/><default><joint range='-1 1'/></default></mujoco>");
+  const std::string main = write("main.xml",
+                                 "<mujoco><include file='sub/defaults.xml'/><worldbody><body name='b'>"
+                                 "<include file='sub/body.xml'/></body></worldbody></mujoco>");
+  const Robot r = lego::io::load_mjcf(main);
+  BOOST_TEST_REQUIRE(r.model.num_joints() == 1);
+  BOOST_TEST(r.model.joint(0).name == "inc");
+  BOOST_TEST(r.model.joint(0).upper == 1.0);  // radian from the included compiler
+  BOOST_TEST(r.find_body("leaf") == 1);
+  BOOST_TEST(r.sources[0].file.find("body.xml") != std::string::npos);
+  // The same file spliced at two sites is fine; a file including itself is a cycle.
+  const std::string twice = write("twice.xml", "<mujoco><worldbody><body name='x'><include file='sub/body.xml'/></body>"
+                                               "<body name='y'><include file='sub/body.xml'/></body></worldbody></mujoco>");
+  BOOST_TEST(lego::io::load_mjcf(twice).model.num_joints() == 2);
+  write("sub/cycle.xml", "<mujoco><include file='cycle2.xml'/></mujoco>");
+  write("cycle2.xml", "<mujoco><include file='sub/cycle.xml'/></mujoco>");
+  const std::string cyc = write("cycle_main.xml", "<mujoco><include file='sub/cycle.xml'/><worldbody/></mujoco>");
+  try {
+    lego::io::load_mjcf(cyc);
+    BOOST_FAIL("expected an include cycle error");
+  } catch (const lego::ParseError& e) {
+    BOOST_TEST(e.message().find("include cycle") != std::string::npos);
+    BOOST_TEST(e.line() == 1u);
+  }
+  const std::string missing = write("missing.xml", "<mujoco>\n<include file='nowhere.xml'/></mujoco>");
+  try {
+    lego::io::load_mjcf(missing);
+    BOOST_FAIL("expected a missing include error");
+  } catch (const lego::ParseError& e) {
+    BOOST_TEST(e.file() == missing);
+    BOOST_TEST(e.line() == 2u);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(errors_name_the_line) {
+  const auto e1 = error_of("<mujoco><worldbody>\n<body>\n<joint type='screw'/></body></worldbody></mujoco>");
+  BOOST_TEST(e1.line() == 3u);
+  BOOST_TEST(e1.message().find("unknown joint type 'screw'") != std::string::npos);
+  const auto e2 = error_of("<mujoco><worldbody><body pos='0 0'/></worldbody></mujoco>");
+  BOOST_TEST(e2.message().find("expected 3 numbers") != std::string::npos);
+  const auto e3 = error_of("<mujoco><worldbody><body><joint axis='0 0 0'/></body></worldbody></mujoco>");
+  BOOST_TEST(e3.message().find("non-zero") != std::string::npos);
+  const auto e4 = error_of("<robot/>");
+  BOOST_TEST(e4.message().find("<mujoco>") != std::string::npos);
+  const auto e5 = error_of("<mujoco><worldbody><body><joint range='1 -1' limited='true'/></body></worldbody></mujoco>");
+  BOOST_TEST(e5.message().find("lower <= upper") != std::string::npos);
+}

@@ -67,6 +67,16 @@ if(TARGET mujoco::mujoco)
 else()
   lego_add_test(test_mujoco_models)
 endif()
+# design/: screw and DH features, decoding, mirroring (round trips on synthetic and curated robots).
+lego_add_test(test_design)
+if(LEGO_BUILD_EXAMPLES)
+  # The committed data/robots_*.csv, docs/robots.md and docs/robots/*.svg regenerate exactly from ../shared.
+  add_test(NAME design_dataset_is_current
+    COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:curate_dataset> -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+            -DSHARED_DIR=${LEGO_SHARED_DATA_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/design_dataset
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/check_dataset.cmake)
+  set_tests_properties(design_dataset_is_current PROPERTIES SKIP_REGULAR_EXPRESSION "skipped:")
+endif()
 add_subdirectory(consumer)
 add_test(NAME umbrella_header_is_complete
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_umbrella.cmake)

@@ -36,4 +36,8 @@
 #include "lego/design/apose.hpp"
 #include "lego/design/auto_curate.hpp"
 #include "lego/design/curation.hpp"
+#include "lego/design/decode.hpp"
+#include "lego/design/dh_features.hpp"
+#include "lego/design/mirror.hpp"
+#include "lego/design/screw_features.hpp"
 #include "lego/design/taxonomy.hpp"

@@ -1,0 +1,35 @@
+cmake_minimum_required(VERSION 3.16)  # policies of a script run with -P (IN_LIST)
+# The committed design dataset can never drift: regenerates it with curate_dataset from the shared
+# robots and the repo's curation files into WORK_DIR, and fails unless data/robots_screw.csv,
+# data/robots_dh.csv, docs/robots.md and docs/robots/*.svg equal the committed files byte for byte.
+# cmake -DEXE=<curate_dataset> -DSOURCE_DIR=<repo> -DSHARED_DIR=<shared/data> -DWORK_DIR=<tmp> -P check_dataset.cmake
+if(NOT IS_DIRECTORY "${SHARED_DIR}/robots")
+  message("skipped: no ${SHARED_DIR}/robots (the committed dataset is used as it is)")
+  return()
+endif()
+file(REMOVE_RECURSE "${WORK_DIR}")
+file(MAKE_DIRECTORY "${WORK_DIR}")
+execute_process(COMMAND "${EXE}" --robots "${SHARED_DIR}/robots" --curation "${SOURCE_DIR}/data/curation" --out "${WORK_DIR}"
+                RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "curate_dataset failed (exit ${rc})")
+endif()
+file(GLOB generated_svgs RELATIVE "${WORK_DIR}" "${WORK_DIR}/docs/robots/*.svg")
+file(GLOB committed_svgs RELATIVE "${SOURCE_DIR}" "${SOURCE_DIR}/docs/robots/*.svg")
+set(stale "")
+foreach(f data/robots_screw.csv data/robots_dh.csv docs/robots.md ${generated_svgs})
+  execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files "${WORK_DIR}/${f}" "${SOURCE_DIR}/${f}" RESULT_VARIABLE differs)
+  if(NOT differs EQUAL 0)
+    list(APPEND stale ${f})
+  endif()
+endforeach()
+foreach(f ${committed_svgs})
+  if(NOT f IN_LIST generated_svgs)
+    list(APPEND stale "${f} (no longer generated)")
+  endif()
+endforeach()
+if(stale)
+  message(FATAL_ERROR "the committed design dataset is stale: ${stale}\n"
+                      "regenerate it with: <build>/examples/curate_dataset (writes into the repo), then review the diff")
+endif()
+message(STATUS "design dataset is current (${WORK_DIR})")

@@ -1,0 +1,737 @@
+// design/: screw features, mirroring, decoding, the DH baseline.
+// The reference throughout is the original robot's own forward kinematics (kinematics::fk on the
+// loaded model, only the curated joints moving), never the decoder: a decoded design must move its
+// shoulders, elbows and wrists exactly as the robot it came from.
+#define BOOST_TEST_MODULE design
+#include <boost/test/unit_test.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "lego/core/rng.hpp"
+#include "lego/design/curation.hpp"
+#include "lego/design/decode.hpp"
+#include "lego/design/dh_features.hpp"
+#include "lego/design/mirror.hpp"
+#include "lego/design/screw_features.hpp"
+#include "lego/io/load_robot.hpp"
+#include "lego/kinematics/fk.hpp"
+
+namespace fs = std::filesystem;
+using namespace lego;
+using namespace lego::design;
+using Eigen::Vector3d;
+
+namespace {
+
+Vector3d random_unit(Rng& rng) {
+  Vector3d v;
+  do v = Vector3d(rng.normal(), rng.normal(), rng.normal());
+  while (v.norm() < 1e-3);
+  return v.normalized();
+}
+Vector3d jitter(Rng& rng, double r) { return Vector3d(rng.uniform(-r, r), rng.uniform(-r, r), rng.uniform(-r, r)); }
+
+// ---------------------------------------------------------------------------------------------
+// A synthetic humanoid: a leg branch (never curated), a torso chain, a neck, two arms with random
+// joint counts per group, an uncurated joint frozen inside each arm and a finger after each hand.
+// Joint axes are random; the left arm mirrors the right (axis sign flipped at random, as real
+// robots do either way) unless `asymmetric`. The A-pose puts every curated joint at a random value.
+struct SyntheticSpec {
+  std::array<int, num_group_kinds> count{};  // joints per group (arm groups: per side)
+  bool asymmetric = false;
+  Eigen::Vector3d rotation_rpy = Eigen::Vector3d::Zero();
+  Vector3d hand_point = Vector3d::Zero();
+};
+
+SyntheticSpec random_spec(Rng& rng) {
+  SyntheticSpec s;
+  for (int k = 0; k < num_group_kinds; ++k) s.count[k] = int(rng.below(std::uint64_t(slot_count(Group(k)) + 1)));
+  s.count[int(Group::shoulder)] = std::max(1, s.count[int(Group::shoulder)]);  // robots have shoulders
+  if (rng.uniform() < 0.3) s.rotation_rpy = Vector3d(rng.uniform(-3, 3), rng.uniform(-3, 3), rng.uniform(-3, 3));
+  if (rng.uniform() < 0.3) s.hand_point = jitter(rng, 0.05);
+  return s;
+}
+
+CuratedRobot synthetic_robot(const SyntheticSpec& spec, Rng& rng) {
+  io::RobotBuilder b;
+  const SE3 I;
+  // The file's world is the canonical frame rotated by R⁻¹: build canonically, then rotate everything.
+  const Eigen::Vector3d& e = spec.rotation_rpy;
+  const Eigen::Matrix3d R = (Eigen::AngleAxisd(e.z(), Vector3d::UnitZ()) * Eigen::AngleAxisd(e.y(), Vector3d::UnitY()) *
+                             Eigen::AngleAxisd(e.x(), Vector3d::UnitX())).toRotationMatrix();
+  const Eigen::Matrix3d Rt = R.transpose();
+  auto at = [&](const Vector3d& p) { return SE3(Rt, Rt * p); };
+  Curation c;
+  c.robot = "synthetic";
+  c.file = "synthetic.xml";
+  c.rotation_rpy = spec.rotation_rpy;
+  auto joint = [&](int body, const std::string& name, const Vector3d& axis, const Vector3d& anchor) {
+    kinematics::Joint J;
+    J.name = name;
+    J.axis = Rt * axis;
+    J.anchor = Rt * anchor;
+    J.reference = rng.uniform(-0.3, 0.3);
+    b.add_joint(body, J, io::JointSource{});
+  };
+  const Vector3d base_at(0.03, 0, 0.9);  // on the plane of symmetry, as a real robot's base
+  const int pelvis = b.add_body("pelvis", -1, at(base_at), 1);
+  c.base = "pelvis";
+  const int leg = b.add_body("leg", pelvis, at(base_at + Vector3d(0, 0.1, -0.3)), 1);
+  joint(leg, "hip", Vector3d::UnitY(), base_at + Vector3d(0, 0.1, -0.05));
+  int top = pelvis;
+  Vector3d p = base_at;
+  for (int k = 0; k < spec.count[int(Group::torso)]; ++k) {
+    p += Vector3d(0, 0, 0.06) + jitter(rng, 0.02);
+    top = b.add_body("torso_b" + std::to_string(k), top, at(p), 1);
+    joint(top, "t" + std::to_string(k), random_unit(rng), p);
+    c.torso.push_back("t" + std::to_string(k));
+  }
+  const Vector3d chest = p;
+  int head = top;
+  Vector3d hp = chest + Vector3d(0, 0, 0.35);
+  for (int k = 0; k < spec.count[int(Group::neck)]; ++k) {
+    hp += jitter(rng, 0.03);
+    head = b.add_body("neck_b" + std::to_string(k), head, at(hp), 1);
+    joint(head, "n" + std::to_string(k), random_unit(rng), hp);
+    c.neck.push_back("n" + std::to_string(k));
+  }
+  // The right arm's geometry, then its mirror image for the left.
+  struct ArmJoint { Group g; Vector3d axis, anchor; };
+  std::vector<ArmJoint> right;
+  Vector3d a = chest + Vector3d(0.01, -0.12, 0.25);
+  const std::array<Vector3d, 6> step = {Vector3d(0, -0.06, 0.01), Vector3d(0, -0.01, -0.01), Vector3d(0, 0, -0.12),
+                                        Vector3d(0, 0, -0.12), Vector3d(0, 0, -0.1), Vector3d(0, 0, -0.03)};
+  for (int k = int(Group::girdle); k <= int(Group::wrist); ++k)
+    for (int i = 0; i < spec.count[k]; ++i) {
+      a += step[k - int(Group::girdle)] + jitter(rng, 0.015);
+      right.push_back({Group(k), random_unit(rng), a});
+    }
+  const Vector3d hand_at = a + Vector3d(0, 0, -0.08);
+  auto reflect = [](const Vector3d& v) { return Vector3d(v.x(), -v.y(), v.z()); };
+  for (Side side : {Side::left, Side::right}) {
+    const std::string pre(side_prefix(side));
+    int body = top;
+    int frozen_after = int(rng.below(std::uint64_t(right.size() + 1)));  // where the uncurated arm joint goes
+    for (std::size_t i = 0; i <= right.size(); ++i) {
+      if (int(i) == frozen_after) {
+        const Vector3d fa = (i < right.size() ? right[i].anchor : hand_at) + Vector3d(0, 0, 0.01);
+        const Vector3d anchor = side == Side::left ? reflect(fa) : fa;
+        body = b.add_body(pre + "frozen_b", body, at(anchor), 1);
+        joint(body, pre + "frozen", random_unit(rng), anchor);
+      }
+      if (i == right.size()) break;
+      ArmJoint J = right[i];
+      if (side == Side::left) {
+        J.anchor = reflect(J.anchor);
+        J.axis = (rng.uniform() < 0.5 ? 1.0 : -1.0) * reflect(J.axis);
+        if (spec.asymmetric) J.anchor += jitter(rng, 0.01), J.axis = (J.axis + jitter(rng, 0.1)).normalized();
+      }
+      const std::string name = pre + std::string(group_name(J.g)) + std::to_string(i);
+      body = b.add_body(name + "_b", body, at(J.anchor), 1);
+      joint(body, name, J.axis, J.anchor);
+      c.arms[int(side)].group(J.g).push_back(name);
+    }
+    const Vector3d h = side == Side::left ? reflect(hand_at) : hand_at;
+    const int hand = b.add_body(pre + "hand", body, at(h), 1);
+    c.arms[int(side)].hand = pre + "hand";
+    c.arms[int(side)].hand_point = spec.hand_point;
+    const int finger = b.add_body(pre + "finger", hand, at(h + Vector3d(0, 0, -0.05)), 1);
+    joint(finger, pre + "finger", Vector3d::UnitX(), h + Vector3d(0, 0, -0.04));
+  }
+  io::Robot robot = b.finish();
+  robot.file = "synthetic.xml";
+  // The A-pose: curated and frozen joints at random values (the leg and fingers stay at reference).
+  for (const kinematics::Joint& J : robot.model.joints())
+    if (J.name != "hip" && J.name.find("finger") == std::string::npos) c.pose.emplace_back(J.name, rng.uniform(-0.6, 0.6));
+  return resolve(c, std::move(robot));
+}
+
+// ---------------------------------------------------------------------------------------------
+// The original robot as the reference: FK of its own model, expressed normalised in the canonical frame.
+struct Original {
+  const CuratedRobot& robot;
+  const ScrewFeatures& f;
+  kinematics::Data apose, moved;
+
+  Original(const CuratedRobot& r, const ScrewFeatures& features)
+      : robot(r), f(features), apose(r.robot.model), moved(r.robot.model) {
+    kinematics::fk(r.robot.model, apose, r.apose);
+  }
+  Vector3d normalise(const Vector3d& world) const { return (robot.rotation * world - f.base) / f.scale; }
+
+  // The carrying joint of group g's point: the last curated joint at or before g in the chain.
+  int carrier(Group g, Side side) const {
+    int c = -1;
+    for (int s = 0; s < half_offset(Group::neck); ++s)
+      if (robot.slots[s] >= 0) c = robot.slots[s];
+    if (!is_arm_group(g)) return c;
+    for (int k = int(Group::girdle); k <= int(g); ++k)
+      for (int i = 0; i < slot_count(Group(k)); ++i)
+        if (robot.slots[full_offset(Group(k), side) + i] >= 0) c = robot.slots[full_offset(Group(k), side) + i];
+    return c;
+  }
+  // Group g's point at the A-pose (world): the mean anchor of its joints, else the hand point for
+  // the wrist, else its parent group's point, else the base. Written independently of screw_features.
+  Vector3d point_world(Group g, Side side) const {
+    Vector3d sum = Vector3d::Zero();
+    int n = 0;
+    for (int i = 0; i < slot_count(g); ++i) {
+      const int j = robot.slots[full_offset(g, side) + i];
+      if (j >= 0) sum += apose.anchor.col(j), ++n;
+    }
+    if (n > 0) return sum / n;
+    if (g == Group::wrist) {
+      const SE3& H = apose.frame_pose[robot.robot.bodies[robot.hand_body[int(side)]].frame];
+      return H.act(robot.curation.arms[int(side)].hand_point);
+    }
+    if (g == Group::torso) return apose.frame_pose[robot.robot.bodies[robot.base_body].frame].p;
+    return point_world(parent_group(g), side);
+  }
+  // Group g's point (normalised) with the curated centre and right joints moved by delta (per full slot).
+  Vector3d point_moved(Group g, Side side, const Eigen::VectorXd& q) {
+    kinematics::fk(robot.robot.model, moved, q);
+    const int c = carrier(g, side);
+    const Vector3d p = point_world(g, side);
+    if (c < 0) return normalise(p);
+    return normalise(moved.joint_motion[c].act(apose.joint_motion[c].inverse().act(p)));
+  }
+};
+
+// The decoded model's world point of frame `name` at θ.
+Vector3d frame_at(const DecodedDesign& d, kinematics::Data& data, const std::string& name) {
+  const int f = d.model.find_frame(name);
+  BOOST_REQUIRE_MESSAGE(f >= 0, "decoded model lacks frame " << name);
+  return data.frame_pose[f].p;
+}
+
+struct RoundTripError {
+  double apose = 0, moved = 0, mirrored = 0;
+};
+
+// decode(encode(robot)) against the robot's FK: curated joints (axes and anchors) and JOI, at the
+// A-pose and at `configs` random configurations of the curated joints.
+RoundTripError round_trip(const CuratedRobot& robot, const DecodedDesign& d, int configs, std::uint64_t seed) {
+  const ScrewFeatures f = encode_screw(robot);
+  Original o(robot, f);
+  RoundTripError err;
+  kinematics::Data dd(d.model);
+  Rng rng(seed);
+  for (int trial = 0; trial <= configs; ++trial) {
+    Eigen::VectorXd q = robot.apose, theta = Eigen::VectorXd::Zero(d.model.num_joints());
+    if (trial > 0)
+      for (int s = 0; s < full_slots; ++s) {
+        if (full_side(s) == Side::left && is_arm_group(full_group(s))) continue;
+        if (robot.slots[s] < 0) continue;
+        // Odd trials keep the centre at the A-pose: only then is the left arm the mirror of the right.
+        const double delta = (trial % 2 == 1 && !is_arm_group(full_group(s))) ? 0.0 : rng.uniform(-1.2, 1.2);
+        q[robot.slots[s]] += delta;
+        BOOST_REQUIRE_MESSAGE(d.joint_of_slot[s] >= 0, "curated slot " << s << " decoded inactive");
+        theta[d.joint_of_slot[s]] = delta;
+        if (is_arm_group(full_group(s))) theta[d.joint_of_slot[s - 10]] = mirror_angle(delta);  // the left twin
+      }
+    kinematics::fk(d.model, dd, theta);
+    kinematics::fk(robot.robot.model, o.moved, q);
+    double& e = trial == 0 ? err.apose : err.moved;
+    const bool mirror_check = trial % 2 == 1 || trial == 0;
+    for (int s = 0; s < full_slots; ++s) {
+      if (full_side(s) == Side::left && is_arm_group(full_group(s))) continue;
+      const int j = robot.slots[s];
+      if (j < 0) continue;
+      const int k = d.joint_of_slot[s];
+      e = std::max(e, (dd.anchor.col(k) - o.normalise(o.moved.anchor.col(j))).norm());
+      e = std::max(e, (dd.axis.col(k) - robot.rotation * o.moved.axis.col(j)).norm());
+      if (mirror_check && is_arm_group(full_group(s))) {  // the left twin is the mirror image of the right joint
+        const int l = d.joint_of_slot[s - 10];
+        err.mirrored = std::max(err.mirrored, (dd.anchor.col(l) - mirror_point(dd.anchor.col(k))).norm());
+        err.mirrored = std::max(err.mirrored, (dd.axis.col(l) - mirror_point(dd.axis.col(k))).norm());
+      }
+    }
+    for (Group g : {Group::shoulder, Group::elbow, Group::wrist}) {
+      const Vector3d ref = o.point_moved(g, Side::right, q);
+      const Vector3d right = frame_at(d, dd, std::string("r_") + std::string(group_name(g)));
+      const Vector3d left = frame_at(d, dd, std::string("l_") + std::string(group_name(g)));
+      e = std::max(e, (right - ref).norm());
+      if (mirror_check) err.mirrored = std::max(err.mirrored, (left - mirror_point(ref)).norm());
+    }
+  }
+  return err;
+}
+
+int expected_n_tot(const CuratedRobot& robot) {
+  int n = 0;
+  for (int s = 0; s < full_slots; ++s)
+    if (robot.slots[s] >= 0 && !(is_arm_group(full_group(s)) && full_side(s) == Side::left)) n += is_arm_group(full_group(s)) ? 2 : 1;
+  return n;
+}
+
+// The curated robots of the repository (empty when ../shared or the curation files are missing).
+std::vector<CuratedRobot> curated_robots() {
+  std::vector<CuratedRobot> out;
+  const fs::path robots = fs::path(LEGO_SHARED_DATA_DIR) / "robots", curation = fs::path(LEGO_SOURCE_DIR) / "data" / "curation";
+  if (!fs::is_directory(robots) || !fs::is_directory(curation)) return out;
+  std::vector<fs::path> files;
+  for (const auto& entry : fs::directory_iterator(curation))
+    if (entry.path().extension() == ".xml") files.push_back(entry.path());
+  std::sort(files.begin(), files.end());
+  for (const fs::path& file : files) {
+    const Curation c = load_curation(file.string());
+    out.push_back(resolve(c, io::load_robot((robots / c.robot / c.file).string())));
+  }
+  return out;
+}
+
+const std::vector<CuratedRobot>& real_robots() {
+  static const std::vector<CuratedRobot> robots = curated_robots();
+  return robots;
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------------------------------------
+BOOST_AUTO_TEST_SUITE(screw)
+
+// Padding and imputation by hand on one robot: every expected number is computed here from the
+// construction, not from the features.
+BOOST_AUTO_TEST_CASE(imputation_follows_the_group_chain) {
+  Rng rng(7);
+  SyntheticSpec spec;
+  spec.count[int(Group::torso)] = 2;
+  spec.count[int(Group::neck)] = 0;      // → torso point
+  spec.count[int(Group::girdle)] = 0;    // → torso point
+  spec.count[int(Group::shoulder)] = 2;  // third slot → mean of two
+  spec.count[int(Group::upper_arm)] = 0; // → shoulder point
+  spec.count[int(Group::elbow)] = 0;     // → upper arm → shoulder point
+  spec.count[int(Group::forearm)] = 1;
+  spec.count[int(Group::wrist)] = 0;     // → the hand point (virtual wrist)
+  spec.hand_point = Vector3d(0.01, 0.02, -0.03);
+  const CuratedRobot r = synthetic_robot(spec, rng);
+  const ScrewFeatures f = encode_screw(r);
+  kinematics::Data d(r.robot.model);
+  kinematics::fk(r.robot.model, d, r.apose);
+  const Vector3d base = d.frame_pose[r.robot.find_body("pelvis")].p;
+  auto anchor = [&](const std::string& n) { return Vector3d(d.anchor.col(r.robot.model.find_joint(n))); };
+  const Vector3d torso = (anchor("t0") + anchor("t1")) / 2;
+  const Vector3d rs = (anchor("r_shoulder0") + anchor("r_shoulder1")) / 2, ls = (anchor("l_shoulder0") + anchor("l_shoulder1")) / 2;
+  const double scale = ((rs + ls) / 2 - base).norm();
+  const SE3& H = d.frame_pose[r.robot.find_body("r_hand")];
+  const Vector3d hand = H.act(spec.hand_point);
+  auto q = [&](Group g, int i) { return Vector3d(f.slots.col(full_offset(g, Side::right) + i).tail<3>()); };
+  auto n = [&](const Vector3d& w) { return Vector3d((w - base) / scale); };
+  BOOST_TEST(std::abs(f.scale - scale) < 1e-14);
+  BOOST_TEST((f.base - base).norm() < 1e-14);
+  for (int i = 0; i < 6; ++i) BOOST_TEST((q(Group::torso, i) - n(i < 2 ? anchor("t" + std::to_string(i)) : torso)).norm() < 1e-12);
+  for (int i = 0; i < 4; ++i) BOOST_TEST((q(Group::neck, i) - n(torso)).norm() < 1e-12);
+  BOOST_TEST((q(Group::girdle, 0) - n(torso)).norm() < 1e-12);
+  BOOST_TEST((q(Group::shoulder, 2) - n(rs)).norm() < 1e-12);
+  BOOST_TEST((q(Group::upper_arm, 0) - n(rs)).norm() < 1e-12);
+  BOOST_TEST((q(Group::elbow, 0) - n(rs)).norm() < 1e-12);
+  for (int i = 0; i < 3; ++i) BOOST_TEST((q(Group::wrist, i) - n(hand)).norm() < 1e-12);
+  // ω: unit for curated joints, zero for padding; valid flags agree.
+  for (int s = 0; s < full_slots; ++s) {
+    BOOST_TEST(f.valid[s] == (r.slots[s] >= 0));
+    BOOST_TEST(std::abs(f.slots.col(s).head<3>().norm() - (f.valid[s] ? 1.0 : 0.0)) < 1e-12);
+  }
+  // The 120-D vector is torso, neck, right arm; the 180-D one every slot in order.
+  const ScrewVector x = half_vector(f);
+  const FullScrewVector full = full_vector(f);
+  BOOST_TEST((x.segment<6>(6 * 11) - f.slots.col(21)).norm() == 0.0);
+  BOOST_TEST((full.segment<6>(6 * 11) - f.slots.col(11)).norm() == 0.0);
+  BOOST_TEST(denormalise(f, q(Group::wrist, 0)).isApprox(r.rotation * hand, 1e-12));
+}
+
+BOOST_AUTO_TEST_CASE(empty_torso_inherits_the_base) {
+  Rng rng(8);
+  SyntheticSpec spec;
+  spec.count[int(Group::shoulder)] = 1;
+  const CuratedRobot r = synthetic_robot(spec, rng);
+  const ScrewFeatures f = encode_screw(r);
+  for (int s = 0; s < half_offset(Group::girdle) + 1; ++s) BOOST_TEST(f.slots.col(s).norm() == 0.0);  // torso, neck, girdle
+}
+
+BOOST_AUTO_TEST_CASE(round_trip_on_random_robots) {
+  Rng rng(2024);
+  double worst = 0, worst_mirror = 0;
+  for (int i = 0; i < 60; ++i) {
+    SyntheticSpec spec = random_spec(rng);
+    const CuratedRobot r = synthetic_robot(spec, rng);
+    const DecodedDesign d = decode_screw(half_vector(encode_screw(r)));
+    BOOST_TEST(d.n_tot == expected_n_tot(r));
+    BOOST_TEST(screw_n_tot(half_vector(encode_screw(r))) == d.n_tot);
+    const RoundTripError e = round_trip(r, d, 20, 100 + i);
+    worst = std::max({worst, e.apose, e.moved});
+    worst_mirror = std::max(worst_mirror, e.mirrored);
+  }
+  BOOST_TEST_MESSAGE("screw round trip on 60 synthetic robots: worst " << worst << ", mirror " << worst_mirror);
+  BOOST_TEST(worst < 1e-9);
+  BOOST_TEST(worst_mirror < 1e-9);
+}
+
+BOOST_AUTO_TEST_CASE(a_symmetric_robot_has_zero_asymmetry) {
+  Rng rng(11);
+  for (int i = 0; i < 10; ++i) {
+    SyntheticSpec spec = random_spec(rng);
+    const CuratedRobot sym = synthetic_robot(spec, rng);
+    // A mirrored robot posed by mirrored angles: the synthetic A-pose is random per joint, so pose
+    // the left joints as the mirror image of the right ones (sign by the axis convention).
+    CuratedRobot r = sym;
+    kinematics::Data d(r.robot.model);
+    kinematics::fk(r.robot.model, d, r.robot.model.reference_configuration());
+    for (int s = full_offset(Group::girdle, Side::right); s < full_slots; ++s) {
+      const int jr = r.slots[s], jl = r.slots[s - 10];
+      if (jr < 0) continue;
+      const double sign = (r.rotation * d.axis.col(jl)).dot(mirror_point(r.rotation * d.axis.col(jr))) > 0 ? -1.0 : 1.0;
+      r.apose[jl] = r.robot.model.joint(jl).reference + sign * (r.apose[jr] - r.robot.model.joint(jr).reference);
+    }
+    for (const char* side : {"l_frozen", "r_frozen"}) r.apose[r.robot.model.find_joint(side)] = r.robot.model.joint(r.robot.model.find_joint(side)).reference;
+    // Symmetric only when the torso does not tilt the arms' common parent: keep the torso at reference.
+    for (int s = 0; s < half_offset(Group::girdle); ++s)
+      if (r.slots[s] >= 0) r.apose[r.slots[s]] = r.robot.model.joint(r.slots[s]).reference;
+    const double a = arm_asymmetry(encode_screw(r));
+    BOOST_TEST(a < 1e-12, "asymmetry " << a);
+    // structural_asymmetry poses the left arm itself: zero from the unmirrored random A-pose too.
+    CuratedRobot unposed = sym;
+    for (int s = 0; s < half_offset(Group::girdle); ++s)
+      if (unposed.slots[s] >= 0) unposed.apose[unposed.slots[s]] = unposed.robot.model.joint(unposed.slots[s]).reference;
+    for (const char* side : {"l_frozen", "r_frozen"}) {  // uncurated joints are not mirrored: keep them symmetric
+      const int j = unposed.robot.model.find_joint(side);
+      unposed.apose[j] = unposed.robot.model.joint(j).reference;
+    }
+    BOOST_TEST(arm_asymmetry(encode_screw(unposed)) > 1e-4);
+    BOOST_TEST(structural_asymmetry(unposed) < 1e-12);
+  }
+  Rng rng2(12);
+  SyntheticSpec spec = random_spec(rng2);
+  spec.asymmetric = true;
+  const CuratedRobot lopsided = synthetic_robot(spec, rng2);
+  BOOST_TEST(arm_asymmetry(encode_screw(lopsided)) > 1e-4);
+  BOOST_TEST(structural_asymmetry(lopsided) > 1e-4);
+}
+
+BOOST_AUTO_TEST_CASE(activation_threshold_is_half) {
+  ScrewVector x = ScrewVector::Zero();
+  const int s = half_offset(Group::elbow);
+  x.segment<3>(6 * s) = Vector3d(0, 0.4999999, 0);
+  BOOST_TEST(screw_n_tot(x) == 0);
+  BOOST_TEST(decode_screw(x).model.num_joints() == 0);
+  x.segment<3>(6 * s) = Vector3d(0, 0.3, 0.4);  // norm 0.5 exactly: active (‖ω‖ ≥ ε)
+  const DecodedDesign d = decode_screw(x);
+  BOOST_TEST(d.n_tot == 2);
+  BOOST_TEST(screw_n_tot(x) == 2);
+  const int r = d.joint_of_slot[full_of_half(s)], l = d.joint_of_slot[full_of_half(s) - 10];
+  BOOST_TEST(d.model.joint(r).axis.isApprox(Vector3d(0, 0.6, 0.8), 1e-15));
+  BOOST_TEST(d.model.joint(l).axis.isApprox(Vector3d(0, -0.6, 0.8), 1e-15));
+  BOOST_TEST(d.model.joint(r).name == "r_elbow_0");
+  BOOST_TEST(d.model.joint(l).name == "l_elbow_0");
+  BOOST_TEST(d.model.joint(r).limited);
+  BOOST_TEST(std::abs(d.model.joint(r).upper - deg2rad(150.0)) < 1e-15);
+  // A centre slot counts once.
+  x.segment<3>(0) = Vector3d(0, 0, 2);
+  BOOST_TEST(screw_n_tot(x) == 3);
+  BOOST_TEST(decode_screw(x).model.joint(0).axis.isApprox(Vector3d::UnitZ(), 1e-15));
+}
+
+BOOST_AUTO_TEST_CASE(chain_is_rebuilt_from_the_taxonomy) {
+  ScrewVector x = ScrewVector::Zero();
+  for (int h : {1, 3, 7, 12, 15, 19}) x.segment<3>(6 * h) = Vector3d(1, 0, 0);  // torso 1, 3; neck 7; r.shoulder 12; elbow 15; wrist 19
+  const DecodedDesign d = decode_screw(x);
+  const kinematics::Model& m = d.model;
+  BOOST_TEST(d.n_tot == 2 + 1 + 2 * 3);
+  auto parent = [&](const char* n) { const int p = m.joint(m.find_joint(n)).parent; return p < 0 ? std::string("base") : m.joint(p).name; };
+  BOOST_TEST(parent("torso_1") == "base");
+  BOOST_TEST(parent("torso_3") == "torso_1");
+  BOOST_TEST(parent("neck_1") == "torso_3");
+  BOOST_TEST(parent("r_shoulder_1") == "torso_3");
+  BOOST_TEST(parent("l_shoulder_1") == "torso_3");
+  BOOST_TEST(parent("r_elbow_0") == "r_shoulder_1");
+  BOOST_TEST(parent("r_wrist_2") == "r_elbow_0");
+  auto carrier = [&](const char* n) { const int j = m.frame(m.find_frame(n)).joint; return j < 0 ? std::string("base") : m.joint(j).name; };
+  BOOST_TEST(carrier("r_shoulder") == "r_shoulder_1");
+  BOOST_TEST(carrier("l_elbow") == "l_elbow_0");
+  BOOST_TEST(carrier("r_wrist") == "r_wrist_2");
+  for (std::size_t i = 0; i < joi_frames.size(); ++i) BOOST_TEST(m.frame(int(i)).name == joi_frames[i]);
+}
+
+BOOST_AUTO_TEST_CASE(degenerate_vectors_decode_without_nan) {
+  const DecodedDesign zero = decode_screw(ScrewVector::Zero());
+  BOOST_TEST(zero.n_tot == 0);
+  BOOST_TEST(zero.model.num_joints() == 0);
+  BOOST_TEST(zero.model.num_frames() == 6);
+  for (const auto& fr : zero.model.frames()) {
+    BOOST_TEST(fr.joint == -1);
+    BOOST_TEST(fr.pose.p.norm() == 0.0);
+  }
+  Rng rng(3);
+  for (double big : {1e6, 1e100, 1e300}) {
+    ScrewVector x;
+    for (int i = 0; i < x.size(); ++i) x[i] = big * rng.uniform(-1, 1);
+    const DecodedDesign d = decode_screw(x);
+    BOOST_TEST(d.n_tot == 30);
+    for (const auto& J : d.model.joints()) BOOST_TEST((J.axis.allFinite() && J.anchor.allFinite() && std::abs(J.axis.norm() - 1) < 1e-12));
+    for (const auto& fr : d.model.frames()) BOOST_TEST(fr.pose.p.allFinite());
+    if (big <= 1e100) {
+      kinematics::Data data(d.model);
+      kinematics::fk(d.model, data, Eigen::VectorXd::Constant(d.model.num_joints(), 0.7));
+      for (const auto& p : data.frame_pose) BOOST_TEST(p.p.allFinite());
+    }
+  }
+  ScrewVector bad = ScrewVector::Zero();
+  bad[5] = std::nan("");
+  BOOST_CHECK_THROW(decode_screw(bad), InvalidArgument);
+  bad[5] = INFINITY;
+  BOOST_CHECK_THROW(screw_n_tot(bad), InvalidArgument);
+  BOOST_CHECK_THROW(decode_screw(Eigen::VectorXd::Zero(119)), InvalidArgument);
+}
+
+BOOST_AUTO_TEST_CASE(mirror_is_an_involution) {
+  Rng rng(5);
+  Eigen::Matrix<double, 6, 1> s;
+  for (int i = 0; i < 6; ++i) s[i] = rng.normal();
+  BOOST_TEST((mirror_screw_slot(mirror_screw_slot(s)) - s).norm() == 0.0);
+  BOOST_TEST(mirror_screw_slot(s)[1] == -s[1]);
+  BOOST_TEST(mirror_screw_slot(s)[4] == -s[4]);
+  DhSlot v;
+  for (int i = 0; i < 5; ++i) v[i] = rng.normal();
+  const DhSlot m = mirror_dh_slot(v);
+  BOOST_TEST((m[0] == -v[0] && m[3] == -v[3] && m[1] == v[1] && m[2] == v[2] && m[4] == v[4]));
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+// ---------------------------------------------------------------------------------------------
+BOOST_AUTO_TEST_SUITE(dh)
+
+// Hand-derived DH parameters of simple axis pairs (standard DH, x along z_prev × z).
+BOOST_AUTO_TEST_CASE(textbook_axis_pairs) {
+  const SE3 base;
+  // Parallel to the base z, 0.3 along x: a = 0.3, θ = 0, d = 0, α = 0, τ = anchor height.
+  DhSlot v = lego::design::detail::dh_line(base, Vector3d::UnitZ(), Vector3d(0.3, 0, 0.2));
+  BOOST_TEST((v - (DhSlot() << 0, 0, 0.3, 0, 0.2).finished()).norm() < 1e-15);
+  // Along +y through (0, 0, 0.5): intersects the base z at height 0.5; x = z × y = −x: θ = π, α = π/2.
+  v = lego::design::detail::dh_line(base, Vector3d::UnitY(), Vector3d(0, 0.7, 0.5));
+  BOOST_TEST(std::abs(std::abs(v[0]) - M_PI) < 1e-15);
+  BOOST_TEST(std::abs(v[1] - 0.5) < 1e-15);
+  BOOST_TEST(std::abs(v[2]) < 1e-15);
+  BOOST_TEST(std::abs(v[3] - M_PI / 2) < 1e-15);
+  BOOST_TEST(std::abs(v[4] - 0.7) < 1e-15);
+  // Along +x through (0, 0.2, 0.4): skew to z at distance 0.2; x = z × x = +y: θ = π/2, d = 0.4, a = 0.2, α = π/2... sign
+  v = lego::design::detail::dh_line(base, Vector3d::UnitX(), Vector3d(0.1, 0.2, 0.4));
+  BOOST_TEST(std::abs(v[0] - M_PI / 2) < 1e-15);
+  BOOST_TEST(std::abs(v[1] - 0.4) < 1e-15);
+  BOOST_TEST(std::abs(v[2] - 0.2) < 1e-15);
+  BOOST_TEST(std::abs(v[3] - M_PI / 2) < 1e-15);  // z → x about y: +90°
+  BOOST_TEST(std::abs(v[4] - 0.1) < 1e-15);
+  // The frame rebuilt from the parameters carries the line.
+  const SE3 F = lego::design::detail::dh_apply(base, v);
+  BOOST_TEST(F.R.col(2).isApprox(Vector3d::UnitX(), 1e-15));
+  BOOST_TEST((F.p + v[4] * F.R.col(2) - Vector3d(0.1, 0.2, 0.4)).norm() < 1e-15);
+}
+
+BOOST_AUTO_TEST_CASE(round_trip_on_random_robots_without_clamp) {
+  Rng rng(99);
+  double worst = 0, worst_mirror = 0;
+  int wrapped = 0;
+  for (int i = 0; i < 60; ++i) {
+    const CuratedRobot r = synthetic_robot(random_spec(rng), rng);
+    const DhFeatures dh = encode_dh(encode_screw(r), DhOptions{0.0});
+    wrapped += dh.wrapped;
+    const DhVector x = dh_vector(dh);
+    const DecodedDesign d = decode_dh(x, DhOptions{0.0});
+    BOOST_TEST(d.n_tot == expected_n_tot(r));
+    BOOST_TEST(dh_n_tot(x) == d.n_tot);
+    const RoundTripError e = round_trip(r, d, 20, 500 + i);
+    worst = std::max({worst, e.apose, e.moved});
+    worst_mirror = std::max(worst_mirror, e.mirrored);
+  }
+  BOOST_TEST_MESSAGE("DH round trip on 60 synthetic robots: worst " << worst << ", mirror " << worst_mirror << ", wrapped " << wrapped);
+  BOOST_TEST(worst < 1e-6);
+  BOOST_TEST(worst_mirror < 1e-9);
+}
+
+// A joint on the base's z axis at the base origin has all-zero DH values: θ + 2π keeps it active.
+BOOST_AUTO_TEST_CASE(a_joint_at_the_base_origin_stays_active) {
+  ScrewFeatures f;
+  f.valid[0] = true;
+  f.slots.col(0) << 0, 0, 1, 0, 0, 0;
+  f.valid[full_offset(Group::shoulder)] = true;
+  f.slots.col(full_offset(Group::shoulder)) << 0, 1, 0, 0, -0.3, 0.9;
+  f.hand[1] = Vector3d(0, -0.3, 0.3);
+  const DhFeatures dh = encode_dh(f);
+  BOOST_TEST(dh.wrapped == 1);
+  const DecodedDesign d = decode_dh(dh_vector(dh));
+  BOOST_TEST(d.n_tot == 3);
+  BOOST_TEST(d.model.joint(0).axis.isApprox(Vector3d::UnitZ(), 1e-15));
+  BOOST_TEST(d.model.joint(0).anchor.norm() < 1e-15);
+  const int wrist = d.model.find_frame("r_wrist");
+  BOOST_TEST((d.model.frame(wrist).pose.p - Vector3d(0, -0.3, 0.3)).norm() < 1e-14);
+}
+
+BOOST_AUTO_TEST_CASE(clamp_zeroes_short_links_and_bounds_the_error) {
+  Rng rng(123);
+  double worst = 0;
+  for (int i = 0; i < 30; ++i) {
+    const CuratedRobot r = synthetic_robot(random_spec(rng), rng);
+    const DhFeatures dh = encode_dh(encode_screw(r));
+    for (int s = 0; s < dh_slots; ++s)
+      for (int k : {1, 2}) BOOST_TEST((dh.slots(k, s) == 0.0 || std::abs(dh.slots(k, s)) > 0.01));
+    const DecodedDesign d = decode_dh(dh_vector(dh));
+    BOOST_TEST(d.n_tot == expected_n_tot(r));
+    const RoundTripError e = round_trip(r, d, 0, 0);
+    worst = std::max(worst, e.apose);
+    // Decoding a clamped vector again changes nothing (the clamp is idempotent).
+    const DecodedDesign again = decode_dh(dh_vector(dh), DhOptions{0.0});
+    for (int j = 0; j < d.model.num_joints(); ++j) BOOST_TEST((again.model.joint(j).anchor - d.model.joint(j).anchor).norm() < 1e-15);
+  }
+  BOOST_TEST_MESSAGE("DH clamp 0.01: worst A-pose deviation " << worst << " (normalised)");
+  // Each joint's own clamp moves its line by at most √2 · 0.01; clamps never accumulate.
+  BOOST_TEST(worst < 0.03);
+}
+
+BOOST_AUTO_TEST_CASE(decoded_left_arm_is_the_reflection_of_the_right) {
+  Rng rng(77);
+  double worst = 0;
+  for (int trial = 0; trial < 50; ++trial) {
+    DhVector x;
+    for (int i = 0; i < x.size(); ++i) x[i] = rng.uniform(-2, 2);
+    const DecodedDesign d = decode_dh(x);
+    for (int s = full_offset(Group::girdle, Side::right); s < full_slots; ++s) {
+      const int r = d.joint_of_slot[s], l = d.joint_of_slot[s - 10];
+      BOOST_TEST((r < 0) == (l < 0));
+      if (r < 0) continue;
+      worst = std::max(worst, (d.model.joint(l).anchor - mirror_point(d.model.joint(r).anchor)).norm());
+      worst = std::max(worst, (d.model.joint(l).axis - mirror_point(d.model.joint(r).axis)).norm());
+    }
+    for (const char* g : {"shoulder", "elbow", "wrist"})
+      worst = std::max(worst, (d.model.frame(d.model.find_frame(std::string("l_") + g)).pose.p -
+                               mirror_point(d.model.frame(d.model.find_frame(std::string("r_") + g)).pose.p)).norm());
+  }
+  BOOST_TEST(worst < 1e-12);
+}
+
+BOOST_AUTO_TEST_CASE(degenerate_vectors_decode_without_nan) {
+  const DecodedDesign zero = decode_dh(DhVector::Zero());
+  BOOST_TEST(zero.n_tot == 0);
+  for (const auto& fr : zero.model.frames()) BOOST_TEST(fr.pose.p.norm() == 0.0);
+  Rng rng(4);
+  for (double big : {1e6, 1e100}) {
+    DhVector x;
+    for (int i = 0; i < x.size(); ++i) x[i] = big * rng.uniform(-1, 1);
+    const DecodedDesign d = decode_dh(x);
+    BOOST_TEST(d.n_tot == 30);
+    for (const auto& J : d.model.joints()) BOOST_TEST((J.axis.allFinite() && J.anchor.allFinite()));
+    for (const auto& fr : d.model.frames()) BOOST_TEST(fr.pose.p.allFinite());
+  }
+  DhVector bad = DhVector::Zero();
+  bad[3] = std::nan("");
+  BOOST_CHECK_THROW(decode_dh(bad), InvalidArgument);
+  BOOST_CHECK_THROW(dh_n_tot(Eigen::VectorXd::Zero(104)), InvalidArgument);
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+// ---------------------------------------------------------------------------------------------
+BOOST_AUTO_TEST_SUITE(robots)
+
+BOOST_AUTO_TEST_CASE(round_trip_of_every_curated_robot) {
+  if (real_robots().empty()) {
+    BOOST_TEST_MESSAGE("skipped: no ../shared/data/robots or no data/curation/*.xml");
+    return;
+  }
+  for (const CuratedRobot& r : real_robots()) {
+    BOOST_TEST_CONTEXT(r.curation.robot) {
+      const ScrewFeatures f = encode_screw(r);
+      const DecodedDesign screw = decode_screw(half_vector(f));
+      BOOST_TEST(screw.n_tot == expected_n_tot(r));
+      const RoundTripError es = round_trip(r, screw, 20, 1);
+      BOOST_TEST(es.apose < 1e-9);
+      BOOST_TEST(es.moved < 1e-9);
+      BOOST_TEST(es.mirrored < 1e-9);
+      const DhFeatures exact = encode_dh(f, DhOptions{0.0});
+      const DecodedDesign dh = decode_dh(dh_vector(exact), DhOptions{0.0});
+      BOOST_TEST(dh.n_tot == expected_n_tot(r));
+      const RoundTripError ed = round_trip(r, dh, 20, 2);
+      // Exact to 1e-6, but for the near-parallel snap the encoder reports (x1, robonaut2: ~1e-5 rad),
+      // carried through lever arms of at most a few shoulder-to-base distances.
+      BOOST_TEST(exact.axis_error < 1e-4);
+      const double tolerance = 1e-6 + 4 * (exact.anchor_error + exact.axis_error);
+      BOOST_TEST(ed.apose < tolerance);
+      BOOST_TEST(ed.moved < tolerance);
+      BOOST_TEST(ed.mirrored < tolerance);
+      if (exact.axis_error > 1e-12)
+        BOOST_TEST_MESSAGE(r.curation.robot << ": DH snaps a near-parallel pair: axis moved " << exact.axis_error << " rad, anchor "
+                                            << exact.anchor_error << "; round trip " << std::max(ed.apose, ed.moved));
+      const DecodedDesign clamped = decode_dh(dh_vector(encode_dh(f)));
+      const RoundTripError ec = round_trip(r, clamped, 0, 3);
+      BOOST_TEST_MESSAGE(r.curation.robot << ": screw " << std::max(es.apose, es.moved) << ", DH " << std::max(ed.apose, ed.moved)
+                                          << ", DH clamped (A-pose) " << ec.apose * f.scale * 1e3 << " mm, N_tot " << screw.n_tot);
+    }
+  }
+}
+
+// The asymmetry columns of docs/robots.md are what the robots say: "asymmetry at the A-pose"
+// recomputed here from the robot's FK, "asymmetry, mirrored angles" from the library.
+BOOST_AUTO_TEST_CASE(asymmetry_report_matches_the_robots) {
+  if (real_robots().empty()) return;
+  std::ifstream md(fs::path(LEGO_SOURCE_DIR) / "docs" / "robots.md");
+  BOOST_REQUIRE_MESSAGE(md, "docs/robots.md is missing (run curate_dataset)");
+  std::map<std::string, std::pair<std::string, std::string>> reported;  // id → (mirrored angles, A-pose)
+  std::string line;
+  int structural = -1, pose = -1;
+  while (std::getline(md, line)) {
+    if (line.empty() || line[0] != '|') continue;
+    std::vector<std::string> cells;
+    std::stringstream ss(line.substr(1));
+    std::string cell;
+    while (std::getline(ss, cell, '|')) {
+      const auto b = cell.find_first_not_of(' '), e = cell.find_last_not_of(' ');
+      cells.push_back(b == std::string::npos ? "" : cell.substr(b, e - b + 1));
+    }
+    if (structural < 0) {
+      for (std::size_t i = 0; i < cells.size(); ++i) {
+        if (cells[i].rfind("asymmetry, mirrored angles", 0) == 0) structural = int(i);
+        if (cells[i].rfind("asymmetry at the A-pose", 0) == 0) pose = int(i);
+      }
+      continue;
+    }
+    if (cells.size() > std::size_t(std::max(structural, pose)) && cells[1].find("---") == std::string::npos)
+      reported[cells[1]] = {cells[structural], cells[pose]};
+  }
+  BOOST_REQUIRE(structural >= 0);
+  BOOST_REQUIRE(pose >= 0);
+  int below_1mm = 0, structural_below_1mm = 0;
+  for (const CuratedRobot& r : real_robots()) {
+    // Independent of arm_asymmetry(): the JOI straight from the robot's FK at the A-pose.
+    const ScrewFeatures f = encode_screw(r);
+    Original o(r, f);
+    double worst = 0;
+    for (Group g : {Group::shoulder, Group::elbow, Group::wrist}) {
+      const Vector3d left = r.rotation * o.point_world(g, Side::left) - f.base;
+      const Vector3d right = r.rotation * o.point_world(g, Side::right) - f.base;
+      worst = std::max(worst, (left - mirror_point(right)).norm());  // metres: not normalised here
+    }
+    worst /= f.scale;  // back to the normalised units of the features, as below
+    char expect_pose[32], expect_structural[32];
+    std::snprintf(expect_pose, sizeof expect_pose, "%.2f", worst * f.scale * 1e3);
+    const double s = structural_asymmetry(r);
+    if (s < 0) std::snprintf(expect_structural, sizeof expect_structural, "n/a");
+    else std::snprintf(expect_structural, sizeof expect_structural, "%.2f", s * 1e3);
+    structural_below_1mm += s >= 0 && s < 1e-3;
+    below_1mm += worst * f.scale < 1e-3;
+    BOOST_TEST_CONTEXT(r.curation.robot) {
+      BOOST_TEST(reported.count(r.curation.robot) == 1u);
+      BOOST_TEST(reported[r.curation.robot].first == std::string(expect_structural));
+      BOOST_TEST(reported[r.curation.robot].second == std::string(expect_pose));
+    }
+    BOOST_TEST_MESSAGE(r.curation.robot << ": asymmetry at the A-pose " << expect_pose << " mm, mirrored angles " << expect_structural << " mm");
+  }
+  BOOST_TEST_MESSAGE(below_1mm << " of " << real_robots().size() << " robots are mirror-symmetric to < 1 mm at the A-pose, "
+                                << structural_below_1mm << " with the left arm at the mirrored angles");
+}
+
+BOOST_AUTO_TEST_SUITE_END()

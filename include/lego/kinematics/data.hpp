@@ -2,8 +2,6 @@
 // Every result and scratch buffer of the kinematics algorithms for one model, allocated once.
 #include <vector>
 
-#include <Eigen/Cholesky>
-
 #include "lego/kinematics/model.hpp"
 
 namespace lego::kinematics {
@@ -28,12 +26,11 @@ struct DataTpl {
   // Scratch of the damped-least-squares IK (ik.hpp).
   struct IkScratch {
     explicit IkScratch(int n)
-        : H(n, n), A(n, n), g(n), rhs(n), dq(n), q(n), q_trial(n), J(3, n), clamped(n), llt(n) {}
+        : H(n, n), A(n, n), g(n), rhs(n), dq(n), q(n), q_trial(n), J(3, n), clamped(n) {}
     MatrixX<Scalar> H, A;
     VectorX<Scalar> g, rhs, dq, q, q_trial;
     Matrix3X<Scalar> J;
-    std::vector<char> clamped;
-    Eigen::LLT<MatrixX<Scalar>> llt;
+    std::vector<signed char> clamped;  // per joint: 0 free, +1 pinned at upper, -1 at lower
   } ik;
 };
 

@@ -87,15 +87,64 @@ void ik_normal_equations(const ModelTpl<S>& model, DataTpl<S>& data, const IkTar
   }
 }
 
+// Cholesky factorisation A = L Lᵀ in place (L in the lower triangle), for the small dense systems of
+// one IK step: plain loops beat a general blocked factorisation at these sizes. False unless A is
+// numerically positive definite.
+template <class S>
+bool cholesky_in_place(MatrixX<S>& A) {
+  // Right-looking: each step updates the trailing columns with contiguous axpys (vectorisable).
+  const Eigen::Index n = A.rows();
+  for (Eigen::Index k = 0; k < n; ++k) {
+    const S d = A(k, k);
+    if (!(d > S(0))) return false;
+    const S root = std::sqrt(d), inverse = S(1) / root;
+    A(k, k) = root;
+    S* const column_k = &A(0, k);
+    for (Eigen::Index i = k + 1; i < n; ++i) column_k[i] *= inverse;
+    for (Eigen::Index j = k + 1; j < n; ++j) {
+      const S a_jk = column_k[j];
+      S* const column_j = &A(0, j);
+      for (Eigen::Index i = j; i < n; ++i) column_j[i] -= a_jk * column_k[i];
+    }
+  }
+  return true;
+}
+
+// Solves L Lᵀ x = b in place for the factor of cholesky_in_place.
+template <class S>
+void cholesky_solve_in_place(const MatrixX<S>& L, VectorX<S>& b) {
+  const Eigen::Index n = L.rows();
+  for (Eigen::Index i = 0; i < n; ++i) {
+    S v = b[i];
+    for (Eigen::Index k = 0; k < i; ++k) v -= L(i, k) * b[k];
+    b[i] = v / L(i, i);
+  }
+  for (Eigen::Index i = n - 1; i >= 0; --i) {
+    S v = b[i];
+    for (Eigen::Index k = i + 1; k < n; ++k) v -= L(k, i) * b[k];
+    b[i] = v / L(i, i);
+  }
+}
+
 // The damped step into w.dq for the current w.q, within the joint limits: the box-constrained
-// quadratic min ½ dqᵀ(H + λ²I)dq - gᵀdq over q + dq ∈ [lower, upper], by a primal active set
-// (pin joints whose step crosses a limit; release pinned joints whose multiplier has the wrong
-// sign). Returns false if the solve failed.
+// quadratic min ½ dqᵀ(H + λ²I)dq - gᵀdq over q + dq ∈ [lower, upper], by a primal active set.
+// Joints sitting at a limit that the gradient pushes against start pinned; every joint whose step
+// would cross a limit is pinned at it and the rest re-solved; once no step crosses, the pinned joint
+// whose multiplier has the wrong sign the most (moving it back inside would lower the quadratic) is
+// released and the loop goes on. Passes are bounded (2n + 2), so it cannot cycle for ever; the step is
+// always feasible. Returns false if a solve failed.
 template <class S>
 bool ik_constrained_step(const ModelTpl<S>& model, typename DataTpl<S>::IkScratch& w, S lambda2) {
   const int n = model.num_joints();
-  std::fill(w.clamped.begin(), w.clamped.end(), char(0));  // 0 free, +1 pinned at upper, -1 at lower
-  for (int pass = 0; pass <= 2 * n + 1; ++pass) {
+  const S slack = ScalarTraits<S>::dummy_precision();
+  for (int j = 0; j < n; ++j) {
+    const JointTpl<S>& J = model.joint(j);
+    const bool pushed_up = J.limited && w.q[j] >= J.upper - slack && w.g[j] > S(0);
+    const bool pushed_down = J.limited && w.q[j] <= J.lower + slack && w.g[j] < S(0);
+    w.clamped[j] = pushed_up ? 1 : pushed_down ? -1 : 0;  // +1 pinned at upper, -1 at lower
+    if (w.clamped[j]) w.dq[j] = (pushed_up ? J.upper : J.lower) - w.q[j];
+  }
+  for (int pass = 0; pass < 2 * n + 2; ++pass) {
     w.A = w.H;
     w.A.diagonal().array() += lambda2;
     w.rhs = w.g;
@@ -108,39 +157,39 @@ bool ik_constrained_step(const ModelTpl<S>& model, typename DataTpl<S>::IkScratc
       w.A(j, j) = S(1);
       w.rhs[j] = w.dq[j];
     }
-    w.llt.compute(w.A);
-    if (w.llt.info() != Eigen::Success) return false;
-    w.llt.solveInPlace(w.rhs);  // pinned rows solve to their fixed values
+    if (!cholesky_in_place(w.A)) return false;
+    cholesky_solve_in_place(w.A, w.rhs);  // pinned rows solve to their fixed values
     if (!w.rhs.allFinite()) return false;
     w.dq = w.rhs;
-    bool changed = false;
+    bool pinned = false;
     for (int j = 0; j < n; ++j) {
       const JointTpl<S>& J = model.joint(j);
-      if (!J.limited) continue;
-      if (w.clamped[j]) {
-        // Gradient of the quadratic along j: positive at the upper bound (or negative at the lower)
-        // means moving back inside lowers it, so the pin was wrong.
-        const S r = w.H.row(j).dot(w.dq) + lambda2 * w.dq[j] - w.g[j];
-        if ((w.clamped[j] > 0 && r > S(0)) || (w.clamped[j] < 0 && r < S(0))) {
-          w.clamped[j] = 0;
-          changed = true;
-        }
-        continue;
-      }
+      if (w.clamped[j] || !J.limited) continue;
       const S next = w.q[j] + w.dq[j];
-      if (next > J.upper) {
-        w.dq[j] = J.upper - w.q[j];
-        w.clamped[j] = 1;
-        changed = true;
-      } else if (next < J.lower) {
-        w.dq[j] = J.lower - w.q[j];
-        w.clamped[j] = -1;
-        changed = true;
+      if (next > J.upper || next < J.lower) {
+        w.clamped[j] = next > J.upper ? 1 : -1;
+        w.dq[j] = (next > J.upper ? J.upper : J.lower) - w.q[j];
+        pinned = true;
       }
     }
-    if (!changed) return true;
+    if (pinned) continue;
+    // Feasible: release the pin with the most wrong-signed multiplier, if any. The quadratic's slope
+    // along j is r_j; at an upper pin r_j > 0 (or < 0 at a lower pin) means j wants back inside.
+    int worst = -1;
+    S worst_slope = 0;
+    for (int j = 0; j < n; ++j) {
+      if (!w.clamped[j]) continue;
+      const S r = (w.H.row(j).dot(w.dq) + lambda2 * w.dq[j] - w.g[j]) * S(w.clamped[j]);
+      if (r > worst_slope) {
+        worst_slope = r;
+        worst = j;
+      }
+    }
+    if (worst < 0) return true;
+    w.clamped[worst] = 0;
   }
-  // No fixed point within the pass budget: keep the last feasible step.
+  // Pass budget spent: the last step is feasible (every free joint's step was checked above or is
+  // clamped here).
   for (int j = 0; j < n; ++j) {
     const JointTpl<S>& J = model.joint(j);
     if (J.limited) w.dq[j] = std::clamp(w.q[j] + w.dq[j], J.lower, J.upper) - w.q[j];

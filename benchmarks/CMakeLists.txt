@@ -20,6 +20,8 @@ if(orocos_kdl_FOUND)
   list(APPEND peer_defs LEGO_HAVE_KDL=1)
 endif()
 lego_add_benchmark(bench_kinematics LIBS ${peer_libs} DEFINES ${peer_defs})
+# nn/: isometric-autoencoder training against PyTorch (tests/torch_reference.py; rows skipped without torch).
+lego_add_benchmark(bench_nn DEFINES LEGO_PYTHON3="${Python3_EXECUTABLE}")
 if(orocos_kdl_FOUND)
   target_include_directories(bench_kinematics PRIVATE ${orocos_kdl_INCLUDE_DIRS})
 endif()

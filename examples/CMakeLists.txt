@@ -12,3 +12,5 @@ lego_add_example(inspect_motion)
 lego_add_example(inspect_model)
 lego_add_example(curate_robot)
 lego_add_example(curate_dataset)
+# nn/: trains the (isometric) autoencoder on a feature CSV (data/robots_screw.csv, data/robots_dh.csv).
+lego_add_example(train_latent)

@@ -20,6 +20,11 @@ lego_add_test(test_core)
 lego_add_test(test_lie)
 lego_add_test(test_kinematics)
 lego_add_test(test_ik)
+# nn/: finite differences; and PyTorch (tests/torch_reference.py), skipped at run time when no
+# python3 that imports torch is found (LEGO_PYTHON3 first, then /usr/bin/python3, then python3).
+lego_add_test(test_nn)
+lego_add_test(test_nn_torch)
+target_compile_definitions(test_nn_torch PRIVATE LEGO_PYTHON3="${Python3_EXECUTABLE}")
 
 # lego_find_python(VAR module...): the first python3 that imports every module (a pyenv shim found first
 # on PATH may lack Debian's python3-scipy / python3-torch, which live in /usr/bin/python3), or "".

@@ -17,6 +17,11 @@
 #include "lego/kinematics/ik.hpp"
 #include "lego/kinematics/model.hpp"
 
+#include "lego/nn/adam.hpp"
+#include "lego/nn/autoencoder.hpp"
+#include "lego/nn/isometric.hpp"
+#include "lego/nn/mlp.hpp"
+
 #include "lego/opt/batch_evaluate.hpp"
 #include "lego/opt/box.hpp"
 #include "lego/opt/voo.hpp"
@@ -41,3 +46,5 @@
 #include "lego/design/mirror.hpp"
 #include "lego/design/screw_features.hpp"
 #include "lego/design/taxonomy.hpp"
+
+

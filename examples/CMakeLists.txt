@@ -14,3 +14,7 @@ lego_add_example(curate_robot)
 lego_add_example(curate_dataset)
 # nn/: trains the (isometric) autoencoder on a feature CSV (data/robots_screw.csv, data/robots_dh.csv).
 lego_add_example(train_latent)
+# retarget a BVH motion onto a robot / dataset design / the test humanoid; writes CSVs and viewer.html.
+lego_add_example(retarget_motion)
+# the PA-MPJPE table of docs/retargeting.md over every curated robot.
+lego_add_example(retarget_table)

@@ -50,6 +50,11 @@ lego_add_test(test_metrics_scipy ARGS -- ${LEGO_SCIPY_PYTHON})
 find_package(Threads REQUIRED)
 lego_add_test(test_voo LIBS Threads::Threads)
 lego_add_test(test_bvh)
+# retarget/ + pipeline/objective: own-motion recovery, the CMU motions' human side, objective threads.
+lego_add_test(test_retarget LIBS Threads::Threads)
+if(LEGO_BUILD_EXAMPLES)
+  add_dependencies(test_retarget retarget_motion)  # runs <build>/examples/retarget_motion
+endif()
 
 # io/: model files (XML, MJCF, URDF) and the MuJoCo comparison.
 lego_add_test(test_xml)

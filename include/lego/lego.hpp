@@ -47,4 +47,9 @@
 #include "lego/design/screw_features.hpp"
 #include "lego/design/taxonomy.hpp"
 
+// retarget/ (issue 6): human JOI from BVH, scaled-direction targets, per-frame IK.
+#include "lego/retarget/human.hpp"
+#include "lego/retarget/retarget.hpp"
+#include "lego/retarget/targets.hpp"
 
+#include "lego/pipeline/objective.hpp"  // issue 6

@@ -1,0 +1,144 @@
+#pragma once
+// The design objective (paper §IV-E): J = PA-MPJPE(human JOI, robot JOI) [mm] + λ_joint · N_tot,
+// λ_joint = 3.5; over a motion set, the sum of the motions' PA-MPJPE terms plus one joint penalty.
+//
+// PA-MPJPE is taken over the 6 JOI (shoulders, elbows, wrists). The base and the neck are left out:
+// the base is the origin of both the human (pelvis frame) and the robot, so it only adds a point the
+// alignment gets nearly free, and the robot's neck is the midpoint of its shoulders, a function of two
+// JOI that would weigh the shoulders twice. MPJPE (no alignment, same joints) is reported alongside.
+//
+// Threads: the model and the prepared motions are only read; everything written lives in the
+// ObjectiveWorkspace, so several threads may evaluate at once with one workspace each.
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "lego/core/error.hpp"
+#include "lego/design/decode.hpp"
+#include "lego/kinematics/model.hpp"
+#include "lego/metrics/mpjpe.hpp"
+#include "lego/retarget/human.hpp"
+#include "lego/retarget/retarget.hpp"
+
+namespace lego::pipeline {
+
+template <class Scalar>
+struct ObjectiveOptionsTpl {
+  Scalar lambda_joint = Scalar(3.5);  // mm per active joint (paper App. E)
+  retarget::RetargetOptionsTpl<Scalar> retarget;
+};
+using ObjectiveOptions = ObjectiveOptionsTpl<double>;
+
+// One motion's terms.
+template <class Scalar>
+struct MotionScoreTpl {
+  Scalar pa_mpjpe_mm = ScalarTraits<Scalar>::infinity();
+  Scalar mpjpe_mm = ScalarTraits<Scalar>::infinity();
+  int frames = 0;
+  retarget::IkSummaryTpl<Scalar> ik;
+};
+using MotionScore = MotionScoreTpl<double>;
+
+// J with its parts; value = +∞ and a reason in `failure` when the design could not be scored.
+template <class Scalar>
+struct ObjectiveValueTpl {
+  Scalar value = ScalarTraits<Scalar>::infinity();
+  Scalar pa_mpjpe_sum_mm = ScalarTraits<Scalar>::infinity();
+  int n_tot = 0;
+  std::vector<MotionScoreTpl<Scalar>> motions;  // in the order of the motion set
+  std::string failure;                          // empty when value is finite
+
+  bool ok() const { return failure.empty(); }
+};
+using ObjectiveValue = ObjectiveValueTpl<double>;
+
+// Everything one thread writes while scoring designs: the retargeting workspace of the current model
+// and one result per motion, reused from design to design.
+template <class Scalar>
+struct ObjectiveWorkspaceTpl {
+  std::optional<retarget::RetargetWorkspaceTpl<Scalar>> retarget;
+  std::vector<retarget::RetargetResultTpl<Scalar>> results;  // per motion, after objective()
+};
+using ObjectiveWorkspace = ObjectiveWorkspaceTpl<double>;
+
+namespace detail {
+// J over the `count` motions starting at `motions` (contiguous: a vector's storage or one motion).
+template <class S>
+ObjectiveValueTpl<S> objective(const kinematics::ModelTpl<S>& model, int n_tot, const retarget::HumanMotionTpl<S>* motions,
+                               std::size_t count, ObjectiveWorkspaceTpl<S>& ws, const ObjectiveOptionsTpl<S>& options) {
+  require(count > 0, "objective: empty motion set");
+  require(n_tot >= 0, "objective: n_tot must be >= 0");
+  require(std::isfinite(options.lambda_joint), "objective: lambda_joint must be finite");
+  ws.retarget.reset();
+  ws.retarget.emplace(model);
+  if (ws.results.size() != count) ws.results.resize(count);
+  ObjectiveValueTpl<S> J;
+  J.n_tot = n_tot;
+  J.motions.resize(count);
+  S sum(0);
+  for (std::size_t m = 0; m < count; ++m) {
+    retarget::RetargetResultTpl<S>& r = ws.results[m];
+    retarget::retarget(model, *ws.retarget, motions[m], r, options.retarget);
+    MotionScoreTpl<S>& score = J.motions[m];
+    score.frames = motions[m].num_frames();
+    score.ik = r.ik;
+    if (!r.joi.allFinite()) {
+      J.failure = "motion " + std::to_string(m) + ": non-finite robot joint positions";
+      return J;
+    }
+    const metrics::PoseErrorTpl<S> e = metrics::pose_errors_mm(r.joi, motions[m].joi, retarget::num_joi);
+    score.pa_mpjpe_mm = e.pa_mpjpe;
+    score.mpjpe_mm = e.mpjpe;
+    sum += e.pa_mpjpe;
+  }
+  J.pa_mpjpe_sum_mm = sum;
+  const S value = sum + options.lambda_joint * S(n_tot);
+  if (!std::isfinite(value)) {
+    J.failure = "non-finite objective";
+    return J;
+  }
+  J.value = value;
+  return J;
+}
+}  // namespace detail
+
+// J of `model` (n_tot active joints, neutral pose = its reference configuration) over `motions`:
+// every motion retargeted, its PA-MPJPE summed, plus λ_joint · n_tot. Allocates per design (the
+// workspace's Data), never per frame. Throws InvalidArgument for an empty motion set, n_tot < 0 or a
+// model without the JOI frames; a non-finite score is returned as +∞ with the reason.
+template <class S>
+ObjectiveValueTpl<S> objective(const kinematics::ModelTpl<S>& model, int n_tot,
+                               const std::vector<retarget::HumanMotionTpl<S>>& motions, ObjectiveWorkspaceTpl<S>& ws,
+                               const ObjectiveOptionsTpl<S>& options = {}) {
+  return detail::objective(model, n_tot, motions.data(), motions.size(), ws, options);
+}
+
+// J of `model` on one motion: PA-MPJPE + λ_joint · n_tot (see the motion-set overload).
+template <class S>
+ObjectiveValueTpl<S> objective(const kinematics::ModelTpl<S>& model, int n_tot, const retarget::HumanMotionTpl<S>& motion,
+                               ObjectiveWorkspaceTpl<S>& ws, const ObjectiveOptionsTpl<S>& options = {}) {
+  return detail::objective(model, n_tot, &motion, 1, ws, options);
+}
+
+// J of the 120-D screw design x (design::decode_screw → mirrored Model, N_tot its active joints)
+// over `motions`. Never throws for a bad design: a vector that does not decode, or any failure while
+// scoring it, gives value = +∞ with the reason in `failure`.
+template <class D>
+ObjectiveValueTpl<double> objective(const Eigen::MatrixBase<D>& x, const std::vector<retarget::HumanMotionTpl<double>>& motions,
+                                    ObjectiveWorkspaceTpl<double>& ws, const ObjectiveOptionsTpl<double>& options = {}) {
+  ObjectiveValueTpl<double> J;
+  try {
+    const design::DecodedDesign d = design::decode_screw(x);
+    J = objective(d.model, d.n_tot, motions, ws, options);
+  } catch (const Error& e) {
+    J = {};
+    J.failure = e.what();
+  }
+  if (!J.ok()) J.value = ScalarTraits<double>::infinity();
+  return J;
+}
+
+}  // namespace lego::pipeline

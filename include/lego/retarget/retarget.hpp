@@ -1,0 +1,143 @@
+#pragma once
+// Per-frame retargeting of a prepared human motion onto a robot: scaled-direction targets for the
+// 6 JOI, then damped-least-squares IK over all the model's joints within their limits, warm-started
+// from the previous frame's solution (the first frame from the neutral pose). A workspace holds every
+// buffer for one model, so the frame loop never allocates.
+#include <algorithm>
+#include <array>
+#include <utility>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "lego/core/error.hpp"
+#include "lego/kinematics/data.hpp"
+#include "lego/kinematics/fk.hpp"
+#include "lego/kinematics/ik.hpp"
+#include "lego/retarget/human.hpp"
+#include "lego/retarget/targets.hpp"
+
+namespace lego::retarget {
+
+template <class Scalar>
+struct RetargetOptionsTpl {
+  // REFERENCE §3 settings: λ² = 1e-2 initially, |dq_i| ≤ 10° per step, ≤ 100 iterations. Targets
+  // are rarely reachable exactly, so the stop that binds is the relative improvement: at 1e-3 a
+  // frame takes ~6 iterations instead of ~32 for full convergence, and the PA-MPJPE of the curated
+  // robots moves by 0.8 mm on average (path dependence, not bias: the mean stays within 0.5 mm).
+  // Measured by `retarget_table --ik-sweep` (docs/retargeting.md). The tolerance is in model units
+  // (metres, or shoulder-to-base distances for decoded designs).
+  kinematics::IkOptionsTpl<Scalar> ik = default_ik();
+  HumanNeck neck = HumanNeck::shoulder_midpoint;
+
+  static kinematics::IkOptionsTpl<Scalar> default_ik() {
+    kinematics::IkOptionsTpl<Scalar> o;
+    o.max_iterations = 100;
+    o.damping = Scalar(1e-2);
+    o.max_step = deg2rad(Scalar(10));
+    o.tolerance = Scalar(5e-4);
+    o.min_relative_improvement = Scalar(1e-3);
+    return o;
+  }
+};
+using RetargetOptions = RetargetOptionsTpl<double>;
+
+inline constexpr int num_ik_statuses = 4;  // kinematics::IkStatus values
+
+// How the per-frame IK went over one motion.
+template <class Scalar>
+struct IkSummaryTpl {
+  std::array<int, num_ik_statuses> status{};  // frames per kinematics::IkStatus
+  long iterations = 0;                        // summed over frames
+  Scalar max_error = Scalar(0);               // largest target distance of any frame (m)
+  Scalar mean_error = Scalar(0);              // mean over frames of the largest target distance (m)
+
+  int count(kinematics::IkStatus s) const { return status[std::size_t(s)]; }
+  int frames() const { return status[0] + status[1] + status[2] + status[3]; }
+  // Frames that did not reach every target within tolerance (reported, never hidden).
+  int not_converged() const { return frames() - count(kinematics::IkStatus::converged); }
+};
+using IkSummary = IkSummaryTpl<double>;
+
+// The buffers of retargeting onto one model: made once, reused for every motion and frame.
+template <class Scalar>
+struct RetargetWorkspaceTpl {
+  // For `model` with neutral pose `q_neutral` (the reference configuration when empty). Throws
+  // InvalidArgument if the model lacks a JOI frame or q_neutral has the wrong size or is not finite.
+  explicit RetargetWorkspaceTpl(const kinematics::ModelTpl<Scalar>& model, VectorX<Scalar> neutral = {})
+      : data(model),
+        q_neutral(neutral.size() == 0 ? model.reference_configuration() : std::move(neutral)),
+        q(model.num_joints()),
+        targets(num_joi) {
+    segments = robot_segments(model, data, q_neutral);
+  }
+
+  kinematics::DataTpl<Scalar> data;
+  VectorX<Scalar> q_neutral, q;
+  RobotSegmentsTpl<Scalar> segments;
+  std::vector<kinematics::IkTargetTpl<Scalar>> targets;
+};
+using RetargetWorkspace = RetargetWorkspaceTpl<double>;
+
+// One motion retargeted onto one model.
+template <class Scalar>
+struct RetargetResultTpl {
+  MatrixX<Scalar> joints;   // n × F: column f is the configuration of frame f
+  Matrix3X<Scalar> joi;     // 3 × 6F: the robot's JOI (design::joi_frames order, metrics layout)
+  Matrix3X<Scalar> targets;  // 3 × 6F: the IK targets
+  std::vector<kinematics::IkStatus> status;  // per frame
+  IkSummaryTpl<Scalar> ik;
+
+  int num_frames() const { return int(status.size()); }
+  // Sizes every buffer for n joints and F frames (allocates only if the sizes change).
+  void resize(int n, int F) {
+    if (joints.rows() != n || joints.cols() != F) joints.resize(n, F);
+    if (joi.cols() != Eigen::Index(num_joi) * F) joi.resize(3, Eigen::Index(num_joi) * F);
+    if (targets.cols() != Eigen::Index(num_joi) * F) targets.resize(3, Eigen::Index(num_joi) * F);
+    if (int(status.size()) != F) status.resize(std::size_t(F));
+  }
+};
+using RetargetResult = RetargetResultTpl<double>;
+
+// Retargets `human` onto `model` (the model `ws` was made for) into `result`, frame by frame; does
+// not allocate when `result` already has the sizes (model joints × human frames). A model without
+// joints keeps its fixed JOI (status: converged only if within tolerance, else unreachable).
+template <class S>
+void retarget(const kinematics::ModelTpl<S>& model, RetargetWorkspaceTpl<S>& ws, const HumanMotionTpl<S>& human,
+              RetargetResultTpl<S>& result, const RetargetOptionsTpl<S>& options = {}) {
+  require(ws.q.size() == model.num_joints() && ws.data.frame_pose.size() == std::size_t(model.num_frames()),
+          "retarget: workspace made for another model");
+  const int F = human.num_frames();
+  const int n = model.num_joints();
+  result.resize(n, F);
+  result.ik = {};
+  ws.q = ws.q_neutral;
+  S error_sum(0);
+  for (int f = 0; f < F; ++f) {
+    scaled_direction_targets(ws.segments, human, f, ws.targets, options.neck);
+    kinematics::IkResultTpl<S> r;
+    if (n > 0) {
+      r = kinematics::ik(model, ws.data, ws.targets, ws.q, options.ik);
+    } else {
+      // Nothing to move: the ik() loop needs at least one joint to take a step.
+      kinematics::fk(model, ws.data, ws.q);
+      for (const auto& t : ws.targets)
+        r.max_error = std::max(r.max_error, (t.position - ws.data.frame_pose[t.frame].p).norm());
+      r.status = r.max_error <= options.ik.tolerance ? kinematics::IkStatus::converged : kinematics::IkStatus::unreachable;
+    }
+    result.joints.col(f) = ws.q;
+    for (int k = 0; k < num_joi; ++k) {
+      const Eigen::Index c = Eigen::Index(num_joi) * f + k;
+      result.joi.col(c) = ws.data.frame_pose[ws.segments.frames[std::size_t(k)]].p;
+      result.targets.col(c) = ws.targets[std::size_t(k)].position;
+    }
+    result.status[std::size_t(f)] = r.status;
+    ++result.ik.status[std::size_t(r.status)];
+    result.ik.iterations += r.iterations;
+    result.ik.max_error = std::max(result.ik.max_error, r.max_error);
+    error_sum += r.max_error;
+  }
+  result.ik.mean_error = F > 0 ? error_sum / S(F) : S(0);
+}
+
+}  // namespace lego::retarget

@@ -29,7 +29,7 @@ namespace {
 
 // The first interpreter that can import torch: the one CMake found, then the system one.
 std::string torch_python() {
-  for (const std::string py : {std::string(LEGO_PYTHON3), std::string("/usr/bin/python3"), std::string("python3")}) {
+  for (const std::string& py : {std::string(LEGO_PYTHON3), std::string("/usr/bin/python3"), std::string("python3")}) {
     if (py.empty()) continue;
     const std::string cmd = "'" + py + "' -c 'import torch' > /dev/null 2>&1";
     if (std::system(cmd.c_str()) == 0) return py;

@@ -33,7 +33,6 @@ else()
   lego_add_benchmark(bench_io)
 endif()
 
-
 # bench_retarget: the objective (retarget 3 CMU motions + PA-MPJPE) for the humanoid and decoded curated robots, 1 and 2 threads.
 find_package(Threads REQUIRED)
 lego_add_benchmark(bench_retarget LIBS Threads::Threads)

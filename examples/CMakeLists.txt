@@ -8,8 +8,8 @@ function(lego_add_example name)
 endfunction()
 
 lego_add_example(humanoid_ik)
-lego_add_example(inspect_motion)
 lego_add_example(inspect_model)
+lego_add_example(inspect_motion)
 lego_add_example(curate_robot)
 lego_add_example(curate_dataset)
 # nn/: trains the (isometric) autoencoder on a feature CSV (data/robots_screw.csv, data/robots_dh.csv).
@@ -18,3 +18,7 @@ lego_add_example(train_latent)
 lego_add_example(retarget_motion)
 # the PA-MPJPE table of docs/retargeting.md over every curated robot.
 lego_add_example(retarget_table)
+# the main job: trains the latent models, runs the paper's experiments, writes results/ (docs/reproduction.md).
+lego_add_example(reproduce_paper)
+find_package(Threads REQUIRED)
+target_link_libraries(reproduce_paper PRIVATE Threads::Threads)

@@ -82,6 +82,19 @@ if(LEGO_BUILD_EXAMPLES)
             -P ${CMAKE_CURRENT_SOURCE_DIR}/check_dataset.cmake)
   set_tests_properties(design_dataset_is_current PROPERTIES SKIP_REGULAR_EXPRESSION "skipped:")
 endif()
+# pipeline/: statistics vs scipy, k-means, embedded motions, design MJCF (MuJoCo when present), threads;
+# and the main job end to end (reproduce_paper --quick, --export-motions against data/motions).
+set(_lego_pipeline_tests test_experiments)
+if(LEGO_BUILD_EXAMPLES)
+  list(APPEND _lego_pipeline_tests test_reproduce_paper)  # runs <build>/examples/reproduce_paper
+endif()
+foreach(t IN LISTS _lego_pipeline_tests)
+  lego_add_test(${t} LIBS Threads::Threads $<TARGET_NAME_IF_EXISTS:mujoco::mujoco>)
+  target_compile_definitions(${t} PRIVATE $<$<TARGET_EXISTS:mujoco::mujoco>:LEGO_HAVE_MUJOCO=1>)
+endforeach()
+if(LEGO_BUILD_EXAMPLES)
+  add_dependencies(test_reproduce_paper reproduce_paper)
+endif()
 add_subdirectory(consumer)
 add_test(NAME umbrella_header_is_complete
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_umbrella.cmake)

@@ -52,4 +52,14 @@
 #include "lego/retarget/retarget.hpp"
 #include "lego/retarget/targets.hpp"
 
+// pipeline/ experiments (issue 7); objective.hpp and the retarget/ headers are listed by their owner.
+#include "lego/pipeline/csv_table.hpp"
+#include "lego/pipeline/design_mjcf.hpp"
+#include "lego/pipeline/experiments.hpp"
+#include "lego/pipeline/figures.hpp"
+#include "lego/pipeline/kmeans.hpp"
+#include "lego/pipeline/latent_models.hpp"
+#include "lego/pipeline/motion_file.hpp"
 #include "lego/pipeline/objective.hpp"  // issue 6
+#include "lego/pipeline/stats.hpp"
+#include "lego/pipeline/viewer_html.hpp"

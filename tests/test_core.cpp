@@ -27,12 +27,11 @@ BOOST_AUTO_TEST_CASE(rng_is_deterministic_per_seed) {
 
 BOOST_AUTO_TEST_CASE(rng_golden_stream) {
   // Pins the stream: a change of generator or seeding would silently change every experiment.
+  // (Values recorded from this implementation of xoshiro256** seeded by SplitMix64.)
   Rng r(123456789);
-  const std::uint64_t first = r();
-  Rng again(123456789);
-  BOOST_TEST(again() == first);
-  // xoshiro256** seeded by SplitMix64 must not be a trivial function of the seed.
-  BOOST_TEST(first != 123456789u);
+  BOOST_TEST(r() == 15127205273500847298ull);
+  BOOST_TEST(r() == 16265768176396019016ull);
+  BOOST_TEST(Rng(7).uniform() == 0.7005764821796896);
   BOOST_TEST(Rng(0)() != Rng(1)());
 }
 

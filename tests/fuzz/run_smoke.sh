@@ -6,6 +6,7 @@
 # temporary corpus at run time). Exits non-zero on any crash, leak, sanitizer report or timeout.
 set -euo pipefail
 build=${1:?usage: run_smoke.sh BUILD_DIR [SECONDS]}
+mkdir -p "$build" && build=$(cd "$build" && pwd)  # absolute: the targets run from a temporary directory
 seconds=${2:-30}
 repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
 data=${LEGO_SHARED_DATA_DIR:-$repo/../shared/data}

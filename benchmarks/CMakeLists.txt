@@ -1,5 +1,13 @@
 find_package(benchmark REQUIRED)
 
+# Benchmarks measure what this machine can do, so they are compiled for it (-march=native): the
+# peers they are compared with (PyTorch's kernels, MuJoCo's and KDL's builds) pick their instruction
+# set at run time or were built for it. The library itself needs no flag; LEGO_BENCHMARK_NATIVE=OFF
+# gives the portable (SSE2) figures.
+option(LEGO_BENCHMARK_NATIVE "Compile the benchmarks with -march=native" ON)
+include(CheckCXXCompilerFlag)
+check_cxx_compiler_flag(-march=native LEGO_HAVE_MARCH_NATIVE)
+
 # lego_add_benchmark(NAME [LIBS target...] [DEFINES def...]): benchmarks/NAME.cpp with Google Benchmark.
 function(lego_add_benchmark name)
   cmake_parse_arguments(B "" "" "LIBS;DEFINES" ${ARGN})
@@ -7,6 +15,9 @@ function(lego_add_benchmark name)
   target_link_libraries(${name} PRIVATE lego::lego benchmark::benchmark ${B_LIBS})
   target_compile_definitions(${name} PRIVATE LEGO_SHARED_DATA_DIR="${LEGO_SHARED_DATA_DIR}"
     LEGO_SOURCE_DIR="${PROJECT_SOURCE_DIR}" ${B_DEFINES})
+  if(LEGO_BENCHMARK_NATIVE AND LEGO_HAVE_MARCH_NATIVE)
+    target_compile_options(${name} PRIVATE -march=native)
+  endif()
 endfunction()
 
 set(peer_libs)

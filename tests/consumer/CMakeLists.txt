@@ -27,3 +27,7 @@ add_test(NAME consumer_add_subdirectory
     --build-generator ${CMAKE_GENERATOR}
     --build-options -DLEGO_SOURCE=${PROJECT_SOURCE_DIR} ${common_args}
     --test-command consumer)
+
+# Packaging, not memory safety: the asan test preset leaves these out (they build with their own flags).
+set_tests_properties(consumer_install consumer_install_run consumer_find_package consumer_add_subdirectory
+  PROPERTIES LABELS packaging)

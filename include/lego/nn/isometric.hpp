@@ -84,7 +84,7 @@ void iso_forward(const MlpTpl<Scalar, W...>& net, IsometricDataTpl<Scalar, W...>
   if constexpr (L + 1 < Net::kLayers) {
     auto& out = std::get<L + 1>(d.x);
     auto& tangent = std::get<L + 1>(d.a);
-    out.leftCols(n * (1 + m)).noalias() = net.template weight<L>() * std::get<L>(d.x).leftCols(n * (1 + m));
+    mul<Scalar>(out.leftCols(n * (1 + m)), net.template weight<L>(), std::get<L>(d.x).leftCols(n * (1 + m)));
     out.leftCols(n).colwise() += net.template bias<L>();
     tanh_in_place(out.leftCols(n));
     tangent.leftCols(n * m) = out.middleCols(n, n * m);
@@ -94,8 +94,7 @@ void iso_forward(const MlpTpl<Scalar, W...>& net, IsometricDataTpl<Scalar, W...>
     iso_forward<L + 1>(net, d);
   } else {
     // Output layer: only the tangent columns (J) are needed.
-    std::get<L + 1>(d.x).middleCols(n, n * m).noalias() =
-        net.template weight<L>() * std::get<L>(d.x).middleCols(n, n * m);
+    mul<Scalar>(std::get<L + 1>(d.x).middleCols(n, n * m), net.template weight<L>(), std::get<L>(d.x).middleCols(n, n * m));
   }
 }
 
@@ -118,23 +117,23 @@ void iso_backward(const MlpTpl<Scalar, W...>& net, IsometricDataTpl<Scalar, W...
       for (int k = 0; k < m; ++k) ybar.col(n + b * m + k).array() *= s;
       ybar.col(b).array() = s * (ybar.col(b).array() - Scalar(2) * h.col(b).array() * sbar);
     }
-    Net::template weight_in<L>(grad).noalias() += ybar.leftCols(n * (1 + m)) * xin.leftCols(n * (1 + m)).transpose();
+    add_mul_nt<Scalar>(Net::template weight_in<L>(grad), ybar.leftCols(n * (1 + m)), xin.leftCols(n * (1 + m)));
     Net::template bias_in<L>(grad) += ybar.leftCols(n).rowwise().sum();
   } else {
-    Net::template weight_in<L>(grad).noalias() += ybar.middleCols(n, n * m) * xin.middleCols(n, n * m).transpose();
+    add_mul_nt<Scalar>(Net::template weight_in<L>(grad), ybar.middleCols(n, n * m), xin.middleCols(n, n * m));
     ybar.leftCols(n).setZero();  // ā of the output layer is 0: its value does not enter L_iso
   }
   if constexpr (L > 0) {
     auto& below = std::get<L>(d.xbar);
     if constexpr (L + 1 < Net::kLayers) {
-      below.leftCols(n * (1 + m)).noalias() = net.template weight<L>().transpose() * ybar.leftCols(n * (1 + m));
+      mul_tn<Scalar>(below.leftCols(n * (1 + m)), net.template weight<L>(), ybar.leftCols(n * (1 + m)));
     } else {  // the output layer's primal adjoint is zero: skip its product
-      below.middleCols(n, n * m).noalias() = net.template weight<L>().transpose() * ybar.middleCols(n, n * m);
+      mul_tn<Scalar>(below.middleCols(n, n * m), net.template weight<L>(), ybar.middleCols(n, n * m));
       below.leftCols(n).setZero();
     }
     iso_backward<L - 1>(net, d, grad, want_dz);
   } else if (want_dz) {
-    d.dz.leftCols(n).noalias() = net.template weight<0>().transpose() * ybar.leftCols(n);
+    mul_tn<Scalar>(d.dz.leftCols(n), net.template weight<0>(), ybar.leftCols(n));
   }
 }
 

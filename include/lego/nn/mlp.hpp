@@ -124,6 +124,31 @@ void tanh_in_place(const Eigen::MatrixBase<Derived>& x_) {
   }
 }
 
+// Every layer product goes through these dynamic-size views, so one Eigen product kernel per scalar
+// type serves every layer shape of every network in a program. With the fixed-size operands
+// themselves Eigen instantiates its blocking and kernels once per shape, which made a translation
+// unit using a few networks take minutes to compile; the run time is the same (at these sizes Eigen
+// runs the same general kernels either way) and nothing allocates (the views bind without copies).
+template <class S> using MatrixRef = Eigen::Ref<Eigen::Matrix<S, Eigen::Dynamic, Eigen::Dynamic>>;
+template <class S> using ConstMatrixRef = Eigen::Ref<const Eigen::Matrix<S, Eigen::Dynamic, Eigen::Dynamic>>;
+
+// C = A B, or C += A B with accumulate.
+template <class S>
+void mul(MatrixRef<S> C, const ConstMatrixRef<S>& A, const ConstMatrixRef<S>& B, bool accumulate = false) {
+  if (accumulate) C.noalias() += A * B;
+  else C.noalias() = A * B;
+}
+// C = Aᵀ B.
+template <class S>
+void mul_tn(MatrixRef<S> C, const ConstMatrixRef<S>& A, const ConstMatrixRef<S>& B) {
+  C.noalias() = A.transpose() * B;
+}
+// C += A Bᵀ.
+template <class S>
+void add_mul_nt(MatrixRef<S> C, const ConstMatrixRef<S>& A, const ConstMatrixRef<S>& B) {
+  C.noalias() += A * B.transpose();
+}
+
 // obj.save(stream) into the file at path.
 template <class T>
 void save_to_file(const T& obj, const std::string& path) {
@@ -306,7 +331,7 @@ class MlpTpl {
   template <int L>
   Eigen::Matrix<Scalar, Shape::widths[kLayers], 1> forward_from(const Eigen::Matrix<Scalar, Shape::widths[L], 1>& h) const {
     Eigen::Matrix<Scalar, Shape::widths[L + 1], 1> a = bias<L>();
-    a.noalias() += weight<L>() * h;
+    detail::mul<Scalar>(a, weight<L>(), h, /*accumulate=*/true);
     if constexpr (L + 1 < kLayers) {
       detail::tanh_in_place(a);
       return forward_from<L + 1>(a);
@@ -322,7 +347,7 @@ class MlpTpl {
     if constexpr (L + 1 < kLayers) {
       auto& out = std::get<L + 1>(d);
       out = bias<L>();
-      out.noalias() += weight<L>() * std::get<L>(d);
+      detail::mul<Scalar>(out, weight<L>(), std::get<L>(d), /*accumulate=*/true);
       detail::tanh_in_place(out);
       hidden_derivatives<L + 1>(d);
       // Activations of layer L+1 are no longer needed: turn h into tanh′ = 1 − h² now.
@@ -337,7 +362,7 @@ class MlpTpl {
     } else {
       const Eigen::Matrix<Scalar, Shape::widths[L], kIn> h = std::get<L>(d).asDiagonal() * t;
       Eigen::Matrix<Scalar, Shape::widths[L + 1], kIn> next;
-      next.noalias() = weight<L>() * h;
+      detail::mul<Scalar>(next, weight<L>(), h);
       return jacobian_forward<L + 1>(d, next);
     }
   }
@@ -349,7 +374,7 @@ class MlpTpl {
     } else {
       const Eigen::Matrix<Scalar, kOut, Shape::widths[L + 1]> ra = r * std::get<L + 1>(d).asDiagonal();
       Eigen::Matrix<Scalar, kOut, Shape::widths[L]> next;
-      next.noalias() = ra * weight<L>();
+      detail::mul<Scalar>(next, ra, weight<L>());
       return jacobian_reverse<L - 1>(d, next);
     }
   }
@@ -393,7 +418,7 @@ void forward_layers(const MlpTpl<Scalar, W...>& net, MlpDataTpl<Scalar, W...>& d
   if constexpr (L < Net::kLayers) {
     const Eigen::Index n = data.batch;
     auto& out = std::get<L + 1>(data.h);
-    out.leftCols(n).noalias() = net.template weight<L>() * std::get<L>(data.h).leftCols(n);
+    mul<Scalar>(out.leftCols(n), net.template weight<L>(), std::get<L>(data.h).leftCols(n));
     out.leftCols(n).colwise() += net.template bias<L>();
     if constexpr (L + 1 < Net::kLayers) tanh_in_place(out.leftCols(n));
     forward_layers<L + 1>(net, data);
@@ -408,11 +433,11 @@ void backward_layers(const MlpTpl<Scalar, W...>& net, MlpDataTpl<Scalar, W...>& 
     const Eigen::Index n = data.batch;
     const auto& d = std::get<L + 1>(data.delta);
     const auto& in = std::get<L>(data.h);
-    Net::template weight_in<L>(grad).noalias() += d.leftCols(n) * in.leftCols(n).transpose();
+    add_mul_nt<Scalar>(Net::template weight_in<L>(grad), d.leftCols(n), in.leftCols(n));
     Net::template bias_in<L>(grad) += d.leftCols(n).rowwise().sum();
     if (L > 0 || input_gradient) {
       auto& prev = std::get<L>(data.delta);
-      prev.leftCols(n).noalias() = net.template weight<L>().transpose() * d.leftCols(n);
+      mul_tn<Scalar>(prev.leftCols(n), net.template weight<L>(), d.leftCols(n));
       // tanh′ = 1 − h² of the hidden layer below (the input layer has no activation).
       if constexpr (L > 0) prev.leftCols(n).array() *= Scalar(1) - in.leftCols(n).array().square();
     }

@@ -24,6 +24,22 @@ option(LEGO_BUILD_FUZZERS "Build libFuzzer targets (clang only)" OFF)
 set(LEGO_SHARED_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH
     "The shared data folder (robots/, motions/, reference/); tests that need it skip without it")
 
+# lego_find_python(VAR module...): the first python3 that imports every module (a pyenv shim found first
+# on PATH may lack Debian's python3-scipy / python3-torch, which live in /usr/bin/python3), or "".
+function(lego_find_python var)
+  set(found "")
+  foreach(py IN ITEMS "${Python3_EXECUTABLE}" /usr/bin/python3)
+    if(py AND NOT found)
+      list(JOIN ARGN ", " modules)
+      execute_process(COMMAND "${py}" -c "import ${modules}" RESULT_VARIABLE rc OUTPUT_QUIET ERROR_QUIET)
+      if(rc EQUAL 0)
+        set(found "${py}")
+      endif()
+    endif()
+  endforeach()
+  set(${var} "${found}" PARENT_SCOPE)
+endfunction()
+
 if(PROJECT_IS_TOP_LEVEL)
   # Peers that tests and benchmarks compare against: always optional.
   find_package(mujoco QUIET)
@@ -41,6 +57,8 @@ if(PROJECT_IS_TOP_LEVEL)
   endif()
   find_package(orocos_kdl QUIET)
   find_package(Python3 COMPONENTS Interpreter QUIET)
+  # PyTorch is the peer of nn/ (test_nn_torch, bench_nn).
+  lego_find_python(LEGO_TORCH_PYTHON torch)
 endif()
 
 if(LEGO_BUILD_TESTS)

@@ -32,7 +32,7 @@ if(orocos_kdl_FOUND)
 endif()
 lego_add_benchmark(bench_kinematics LIBS ${peer_libs} DEFINES ${peer_defs})
 # nn/: isometric-autoencoder training against PyTorch (tests/torch_reference.py; rows skipped without torch).
-lego_add_benchmark(bench_nn DEFINES LEGO_PYTHON3="${Python3_EXECUTABLE}")
+lego_add_benchmark(bench_nn DEFINES LEGO_TORCH_PYTHON="${LEGO_TORCH_PYTHON}")
 if(orocos_kdl_FOUND)
   target_include_directories(bench_kinematics PRIVATE ${orocos_kdl_INCLUDE_DIRS})
 endif()

@@ -21,8 +21,8 @@
 
 #include "lego/nn/autoencoder.hpp"
 
-#ifndef LEGO_PYTHON3
-#define LEGO_PYTHON3 ""
+#ifndef LEGO_TORCH_PYTHON
+#define LEGO_TORCH_PYTHON ""  // CMake passes the python3 that imports torch, or ""
 #endif
 
 namespace {
@@ -117,14 +117,8 @@ void BM_GemmPeak(benchmark::State& state) {
 }
 BENCHMARK(BM_GemmPeak)->Unit(benchmark::kMillisecond);
 
-// The first interpreter that imports torch (CMake's, then the system one), or "".
-std::string torch_python() {
-  for (const std::string py : {std::string(LEGO_PYTHON3), std::string("/usr/bin/python3"), std::string("python3")}) {
-    if (py.empty()) continue;
-    if (std::system(("'" + py + "' -c 'import torch' > /dev/null 2>&1").c_str()) == 0) return py;
-  }
-  return {};
-}
+// The python3 that imports torch, found when configuring (lego_find_python), or "".
+std::string torch_python() { return LEGO_TORCH_PYTHON; }
 
 // Runs tests/torch_reference.py bench on the benchmark data; reports its own loop's CPU time (python
 // and torch start-up excluded) as manual time.

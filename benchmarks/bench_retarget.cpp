@@ -6,14 +6,12 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <filesystem>
 #include <string>
 #include <vector>
 
 #include "../tests/support/random_models.hpp"
 #include "lego/design/curation.hpp"
 #include "lego/design/screw_features.hpp"
-#include "lego/io/load_robot.hpp"
 #include "lego/opt/batch_evaluate.hpp"
 #include "lego/pipeline/objective.hpp"
 
@@ -41,22 +39,9 @@ int total_frames() {
 const std::vector<std::pair<std::string, Eigen::VectorXd>>& curated() {
   static const std::vector<std::pair<std::string, Eigen::VectorXd>> designs = [] {
     std::vector<std::pair<std::string, Eigen::VectorXd>> v;
-    const std::filesystem::path dir = std::filesystem::path(LEGO_SOURCE_DIR) / "data" / "curation";
-    if (!std::filesystem::exists(dir)) return v;
-    std::vector<std::filesystem::path> files;
-    for (const auto& e : std::filesystem::directory_iterator(dir))
-      if (e.path().extension() == ".xml") files.push_back(e.path());
-    std::sort(files.begin(), files.end());
-    for (const auto& f : files) {
-      try {
-        const design::Curation c = design::load_curation(f.string());
-        const std::string robot_file = std::string(LEGO_SHARED_DATA_DIR) + "/robots/" + c.robot + "/" + c.file;
-        const design::CuratedRobot r = design::resolve(c, io::load_robot(robot_file));
-        v.emplace_back(c.robot, Eigen::VectorXd(design::half_vector(design::encode_screw(r))));
-      } catch (const Error& e) {
-        std::fprintf(stderr, "bench_retarget: skipping %s: %s\n", f.string().c_str(), e.what());
-      }
-    }
+    for (const design::CuratedRobot& r : design::load_curated_robots(std::string(LEGO_SOURCE_DIR) + "/data/curation",
+                                                                     std::string(LEGO_SHARED_DATA_DIR) + "/robots"))
+      v.emplace_back(r.curation.robot, Eigen::VectorXd(design::half_vector(design::encode_screw(r))));
     return v;
   }();
   return designs;

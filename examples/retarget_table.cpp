@@ -13,7 +13,6 @@
 #include <cmath>
 #include <ctime>
 #include <cstdio>
-#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -23,7 +22,6 @@
 #include "lego/design/curation.hpp"
 #include "lego/design/decode.hpp"
 #include "lego/design/screw_features.hpp"
-#include "lego/io/load_robot.hpp"
 #include "lego/io/number.hpp"
 #include "lego/metrics/mpjpe.hpp"
 #include "lego/pipeline/csv_table.hpp"
@@ -90,18 +88,13 @@ int main(int argc, char** argv) {
       return 0;
     }
 
-    std::vector<std::filesystem::path> files;
-    for (const auto& e : std::filesystem::directory_iterator(std::filesystem::path(LEGO_SOURCE_DIR) / "data" / "curation"))
-      if (e.path().extension() == ".xml") files.push_back(e.path());
-    std::sort(files.begin(), files.end());
-    if (files.empty()) return fail("no curation files in data/curation");
+    const std::vector<design::CuratedRobot> robots =
+        design::load_curated_robots(std::string(LEGO_SOURCE_DIR) + "/data/curation", data + "/robots");
+    if (robots.empty()) return fail("no curated robot found (data/curation × " + data + "/robots)");
 
     if (sweep) {
       std::vector<Eigen::VectorXd> designs;
-      for (const auto& f : files) {
-        const design::Curation c = design::load_curation(f.string());
-        designs.push_back(design::half_vector(design::encode_screw(design::resolve(c, io::load_robot(data + "/robots/" + c.robot + "/" + c.file)))));
-      }
+      for (const design::CuratedRobot& r : robots) designs.push_back(design::half_vector(design::encode_screw(r)));
       std::printf("| min. relative improvement | max. iterations | CPU ms / motion | IK it. / frame | mean PA-MPJPE (mm) | mean abs. change (mm) | max abs. change (mm) |\n");
       std::printf("|---:|---:|---:|---:|---:|---:|---:|\n");
       std::vector<double> reference;
@@ -140,11 +133,10 @@ int main(int argc, char** argv) {
     t << "|---|---:|---:|---:|---:|---:|---:|---|---|---:|\n";
     int rows = 0, failures = 0;
     double total_ms = 0;
-    for (const auto& f : files) {
-      const design::Curation c = design::load_curation(f.string());
+    for (const design::CuratedRobot& r : robots) {
+      const design::Curation& c = r.curation;
       std::string row = "| " + c.robot + " | ";
       try {
-        const design::CuratedRobot r = design::resolve(c, io::load_robot(data + "/robots/" + c.robot + "/" + c.file));
         const design::ScrewFeatures feat = design::encode_screw(r);
         // The dataset row is what the optimiser sees; encode(robot) recomputes it from the files.
         const auto row_at = std::find(dataset.ids.begin(), dataset.ids.end(), c.robot);

@@ -20,27 +20,12 @@ lego_add_test(test_core)
 lego_add_test(test_lie)
 lego_add_test(test_kinematics)
 lego_add_test(test_ik)
-# nn/: finite differences; and PyTorch (tests/torch_reference.py), skipped at run time when no
-# python3 that imports torch is found (LEGO_PYTHON3 first, then /usr/bin/python3, then python3).
+# nn/: finite differences; and PyTorch (tests/torch_reference.py), skipped when configuring found no
+# python3 that imports torch (LEGO_TORCH_PYTHON, top-level CMakeLists.txt).
 lego_add_test(test_nn)
 lego_add_test(test_nn_torch)
-target_compile_definitions(test_nn_torch PRIVATE LEGO_PYTHON3="${Python3_EXECUTABLE}")
+target_compile_definitions(test_nn_torch PRIVATE LEGO_TORCH_PYTHON="${LEGO_TORCH_PYTHON}")
 
-# lego_find_python(VAR module...): the first python3 that imports every module (a pyenv shim found first
-# on PATH may lack Debian's python3-scipy / python3-torch, which live in /usr/bin/python3), or "".
-function(lego_find_python var)
-  set(found "")
-  foreach(py IN ITEMS "${Python3_EXECUTABLE}" /usr/bin/python3)
-    if(py AND NOT found)
-      list(JOIN ARGN ", " modules)
-      execute_process(COMMAND "${py}" -c "import ${modules}" RESULT_VARIABLE rc OUTPUT_QUIET ERROR_QUIET)
-      if(rc EQUAL 0)
-        set(found "${py}")
-      endif()
-    endif()
-  endforeach()
-  set(${var} "${found}" PARENT_SCOPE)
-endfunction()
 
 # metrics/: known cases, and numpy/scipy references (skipped without scipy).
 lego_find_python(LEGO_SCIPY_PYTHON numpy scipy.spatial scipy.linalg)

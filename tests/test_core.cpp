@@ -124,3 +124,26 @@ BOOST_AUTO_TEST_CASE(sincos_within_two_ulp_of_libm) {
   lego::sincos(0.5f, sf, cf);
   BOOST_TEST(std::abs(sf - std::sin(0.5f)) <= 1e-7f);
 }
+
+BOOST_AUTO_TEST_CASE(sincos_n_equals_sincos_element_by_element) {
+  // The vectorised loop fk() uses must give exactly the scalar values, also when one argument sends
+  // the call to the libm path, and for every quadrant (k mod 4, negative k included).
+  Rng rng(9);
+  std::vector<double> x;
+  for (int i = 0; i < 1003; ++i) x.push_back(rng.uniform(-20, 20));
+  for (int k = -8; k <= 8; ++k) x.push_back(k * 1.5707963267948966);
+  std::vector<double> s(x.size()), c(x.size());
+  auto check = [&] {
+    lego::detail::sincos_n(x.data(), s.data(), c.data(), int(x.size()));
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      double si, ci;
+      lego::sincos(x[i], si, ci);
+      BOOST_TEST_REQUIRE(s[i] == si);
+      BOOST_TEST_REQUIRE(c[i] == ci);
+    }
+  };
+  check();
+  x[500] = 3e7;
+  check();
+  BOOST_TEST(s[500] == std::sin(3e7));
+}

@@ -248,7 +248,14 @@ BOOST_AUTO_TEST_CASE(every_committed_robot_is_curated_and_in_its_apose) {
       BOOST_TEST(asymmetry <= b.asymmetry);
       // The committed pose is what the solver gives: the files regenerate.
       const Apose again = solve_apose(r);
-      for (const auto& [name, q] : c.pose) BOOST_TEST(again.q[robot.model.find_joint(name)] == q, boost::test_tools::tolerance(1e-6));
+      // (To 1e-6 rad, and modulo 2π on unlimited joints: a continuous joint near ±π may come out on
+      // either branch from rounding-level differences in the solve.)
+      for (const auto& [name, q] : c.pose) {
+        const int j = robot.model.find_joint(name);
+        double d = again.q[j] - q;
+        if (!robot.model.joint(j).limited) d = std::remainder(d, 2 * lego::ScalarTraits<double>::pi());
+        BOOST_TEST(std::abs(d) <= 1e-6, name << ": solved " << again.q[j] << ", committed " << q);
+      }
       // The automatic curator agrees at least as often as docs/curation.md says.
       const Curation automatic = propose_curation(robot, id, c.file, c.rotation_rpy);
       const std::array<bool, 14> same = group_agreement(automatic, c);

@@ -200,7 +200,7 @@ struct Original {
     const int c = carrier(g, side);
     const Vector3d p = point_world(g, side);
     if (c < 0) return normalise(p);
-    return normalise(moved.joint_motion[c].act(apose.joint_motion[c].inverse().act(p)));
+    return normalise(moved.joint_motion(c).act(apose.joint_motion(c).inverse().act(p)));
   }
 };
 

@@ -26,7 +26,7 @@ BOOST_AUTO_TEST_CASE(fk_matches_body_frame_recursion_on_random_trees) {
       for (int j = 0; j < model.num_joints(); ++j) {
         // Body j's pose = g_j · (its pose at q = 0); its axis moves with its parent only.
         const SE3 T0 = tree.world(Eigen::VectorXd::Zero(q.size()))[j];
-        BOOST_TEST(((data.joint_motion[j] * T0).matrix() - T[j].matrix()).norm() < 1e-12);
+        BOOST_TEST(((data.joint_motion(j) * T0).matrix() - T[j].matrix()).norm() < 1e-12);
         BOOST_TEST((data.axis.col(j) - T[j].R * tree.bodies[j].axis).norm() < 1e-12);
         if (tree.bodies[j].type == JointType::revolute) BOOST_TEST((data.anchor.col(j) - T[j].p).norm() < 1e-12);
       }

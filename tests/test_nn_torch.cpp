@@ -21,21 +21,14 @@
 using namespace lego;
 using namespace lego::nn;
 
-#ifndef LEGO_PYTHON3
-#define LEGO_PYTHON3 ""
+#ifndef LEGO_TORCH_PYTHON
+#define LEGO_TORCH_PYTHON ""  // CMake passes the python3 that imports torch, or ""
 #endif
 
 namespace {
 
-// The first interpreter that can import torch: the one CMake found, then the system one.
-std::string torch_python() {
-  for (const std::string& py : {std::string(LEGO_PYTHON3), std::string("/usr/bin/python3"), std::string("python3")}) {
-    if (py.empty()) continue;
-    const std::string cmd = "'" + py + "' -c 'import torch' > /dev/null 2>&1";
-    if (std::system(cmd.c_str()) == 0) return py;
-  }
-  return {};
-}
+// The python3 that imports torch, found when configuring (lego_find_python), or "".
+std::string torch_python() { return LEGO_TORCH_PYTHON; }
 
 void put(std::ostream& out, const std::string& key, const double* v, Eigen::Index n) {
   out << key;
@@ -169,8 +162,7 @@ void compare_with_torch(const std::string& python, std::uint64_t seed, Eigen::In
 BOOST_AUTO_TEST_CASE(losses_gradients_and_adam_match_pytorch) {
   const std::string py = torch_python();
   if (py.empty()) {
-    BOOST_TEST_MESSAGE("SKIPPED: no python3 that can import torch (tried LEGO_PYTHON3='" LEGO_PYTHON3
-                       "', /usr/bin/python3, python3)");
+    BOOST_TEST_MESSAGE("SKIPPED: configuring found no python3 that imports torch (python3-torch)");
     std::printf("test_nn_torch: skipped, no python3 with torch\n");
     return;
   }

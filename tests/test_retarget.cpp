@@ -22,7 +22,6 @@
 #include "lego/design/decode.hpp"
 #include "lego/design/screw_features.hpp"
 #include "lego/io/bvh.hpp"
-#include "lego/io/load_robot.hpp"
 #include "lego/pipeline/objective.hpp"
 #include "lego/retarget/human.hpp"
 #include "lego/retarget/retarget.hpp"
@@ -87,19 +86,9 @@ retarget::HumanMotion record(const kinematics::Model& model, const Eigen::Matrix
 // The decoded design (decode(encode(robot))) of every curated robot whose files are present.
 std::vector<std::pair<std::string, design::DecodedDesign>> decoded_curated_robots() {
   std::vector<std::pair<std::string, design::DecodedDesign>> out;
-  const std::filesystem::path dir = std::filesystem::path(LEGO_SOURCE_DIR) / "data" / "curation";
-  if (!std::filesystem::exists(dir)) return out;
-  std::vector<std::filesystem::path> files;
-  for (const auto& e : std::filesystem::directory_iterator(dir))
-    if (e.path().extension() == ".xml") files.push_back(e.path());
-  std::sort(files.begin(), files.end());
-  for (const auto& f : files) {
-    const design::Curation c = design::load_curation(f.string());
-    const std::string robot_file = std::string(LEGO_SHARED_DATA_DIR) + "/robots/" + c.robot + "/" + c.file;
-    if (!std::ifstream(robot_file)) continue;
-    const design::CuratedRobot r = design::resolve(c, io::load_robot(robot_file));
-    out.emplace_back(c.robot, design::decode_screw(design::half_vector(design::encode_screw(r))));
-  }
+  for (const design::CuratedRobot& r : design::load_curated_robots(std::string(LEGO_SOURCE_DIR) + "/data/curation",
+                                                                   std::string(LEGO_SHARED_DATA_DIR) + "/robots"))
+    out.emplace_back(r.curation.robot, design::decode_screw(design::half_vector(design::encode_screw(r))));
   return out;
 }
 

@@ -237,7 +237,7 @@ inline Apose solve_apose(const CuratedRobot& c, const AposeOptions& options = {}
       std::vector<kinematics::Frame> frames;
       std::vector<kinematics::IkTarget> targets;
       auto add = [&](int carrier, const Eigen::Vector3d& world, const Eigen::Vector3d& target, double weight) {
-        const SE3Tpl<double>& g = data.joint_motion[carrier];
+        const SE3Tpl<double> g = data.joint_motion(carrier);
         kinematics::Frame f;
         f.name = "apose_point";
         f.joint = carrier;

@@ -3,7 +3,9 @@
 // the upper-body base, which bodies are the hands, and the joint values of its A-pose. Stored one
 // small XML file per robot (data/curation/<id>.xml, format in docs/design.md) and resolved against
 // the loaded robot file into slot → joint indices.
+#include <algorithm>
 #include <array>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -13,6 +15,7 @@
 #include <Eigen/Core>
 
 #include "lego/design/taxonomy.hpp"
+#include "lego/io/load_robot.hpp"
 #include "lego/io/robot.hpp"
 #include "lego/io/xml.hpp"
 
@@ -236,6 +239,31 @@ inline CuratedRobot resolve(const Curation& curation, io::Robot robot) {
                 Eigen::AngleAxisd(e.x(), Eigen::Vector3d::UnitX())).toRotationMatrix();
   r.robot = std::move(robot);
   return r;
+}
+
+// The curation files (*.xml) of a directory, sorted by name; none when the directory does not exist.
+inline std::vector<std::string> curation_files(const std::string& dir) {
+  std::vector<std::string> files;
+  if (!std::filesystem::is_directory(dir)) return files;
+  for (const auto& e : std::filesystem::directory_iterator(dir))
+    if (e.path().extension() == ".xml") files.push_back(e.path().string());
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+// Every curation of curation_dir (data/curation) resolved against its robot's file
+// robots_dir/<id>/<file> (../shared/data/robots), in file-name order. Robots whose model file is
+// absent are left out, so a partial data tree gives the robots it has. Throws what load_curation,
+// io::load_robot and resolve throw.
+inline std::vector<CuratedRobot> load_curated_robots(const std::string& curation_dir, const std::string& robots_dir) {
+  std::vector<CuratedRobot> out;
+  for (const std::string& f : curation_files(curation_dir)) {
+    Curation c = load_curation(f);
+    const std::string robot_file = robots_dir + "/" + c.robot + "/" + c.file;
+    if (!std::filesystem::exists(robot_file)) continue;
+    out.push_back(resolve(c, io::load_robot(robot_file)));
+  }
+  return out;
 }
 
 }  // namespace lego::design

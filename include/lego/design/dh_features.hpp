@@ -66,6 +66,14 @@ inline void dh_clamp(DhSlot& v, double clamp) {
   if (std::abs(v[2]) <= clamp) v[2] = 0;
 }
 
+// atan2(s, c) with a rounding-level s read as 0: parallel and antiparallel directions give exactly
+// 0 and π, not ±π or ±1e-16 depending on the last bit of a cross product (the dataset must regenerate
+// bit for bit, and ±π are far apart as features).
+inline double dh_angle(double s, double c) {
+  if (std::abs(s) <= 1e-12 * std::abs(c)) return c < 0 ? ScalarTraits<double>::pi() : 0.0;
+  return std::atan2(s, c);
+}
+
 // (θ, d, a, α, τ) of the line through q along unit z, relative to frame F (standard DH: x of the new
 // frame along the common normal, oriented as z_F × z when the axes are not parallel).
 inline DhSlot dh_line(const SE3& F, const Eigen::Vector3d& z, const Eigen::Vector3d& q) {
@@ -93,10 +101,10 @@ inline DhSlot dh_line(const SE3& F, const Eigen::Vector3d& z, const Eigen::Vecto
     foot = o + perp;
   }
   DhSlot v;
-  v[0] = std::atan2(xp.cross(x).dot(zp), xp.dot(x));
+  v[0] = dh_angle(xp.cross(x).dot(zp), xp.dot(x));
   v[1] = d;
   v[2] = a;
-  v[3] = std::atan2(zp.cross(z).dot(x), zp.dot(z));
+  v[3] = dh_angle(zp.cross(z).dot(x), zp.dot(z));
   v[4] = (q - foot).dot(z);
   return v;
 }
@@ -148,8 +156,13 @@ inline DhFeatures encode_dh(const ScrewFeatures& f, const DhOptions& options = {
   for (int h = half_offset(Group::girdle); h < half_slots; ++h) encode(arm, h);
   // The TCP: the hand point in cylindrical coordinates about the last frame's z (α = τ = 0).
   const Eigen::Vector3d local = arm.R.transpose() * (f.hand[int(Side::right)] - arm.p);
+  // A hand point on that axis has no direction about it: θ = 0. Below 1e-9 shoulder-to-base distances
+  // (a fraction of a nanometre) the radius is the rounding of the file's numbers and its angle noise
+  // that the last bit of the forward kinematics swings by up to a radian (baxter: radius 3e-12).
+  const double radius = std::hypot(local.x(), local.y());
+  const bool on_axis = radius <= 1e-9;
   DhSlot tcp;
-  tcp << std::atan2(local.y(), local.x()), local.z(), std::hypot(local.x(), local.y()), 0, 0;
+  tcp << (on_axis ? 0.0 : std::atan2(local.y(), local.x())), local.z(), on_axis ? 0.0 : radius, 0, 0;
   detail::dh_clamp(tcp, options.clamp);
   out.slots.col(dh_tcp_slot) = tcp;
   return out;

@@ -35,48 +35,59 @@ void fk(const ModelTpl<S>& model, DataTpl<S>& data, const Eigen::MatrixBase<D>& 
   detail::check_configuration(model, q);
   const auto& screws = model.screws();
   const int n = model.num_joints();
+  using Motion = detail::PaddedMotion<S>;
+  using Column = typename Motion::Column;
+  auto& motion = data.padded_motion;
+  for (int j = 0; j < n; ++j) data.theta[j] = double(S(q[j]) - screws[j].reference);
+  lego::detail::sincos_n(data.theta.data(), data.sin_theta.data(), data.cos_theta.data(), n);
   for (int j = 0; j < n; ++j) {
     const detail::ScrewConstants<S>& J = screws[j];
-    SE3Tpl<S>& g = data.joint_motion[j];
-    const S theta = S(q[j]) - J.reference;
-    // g_j = g_parent · exp([S_j] θ) with S_j the joint's reference screw. (Composing on the left with
-    // the current world screw instead is equal in exact arithmetic, but feeds each rotation's rounding
-    // back into the next axis and doubles the error per joint.)
-    Matrix3<S> E = Matrix3<S>::Identity();
+    // g_j = g_parent · exp([S_j] θ) with S_j the joint's reference screw, exp = (E, t). (Composing on
+    // the left with the current world screw instead is equal in exact arithmetic, but feeds each
+    // rotation's rounding back into the next axis and doubles the error per joint.)
+    Matrix3<S> E;
     Vector3<S> t;
     if (J.type == JointType::revolute) {
-      S s, c;
-      sincos(theta, s, c);
+      const S s = S(data.sin_theta[j]), c = S(data.cos_theta[j]);
       E = detail::rotation_about(J.axis, s, c);
       t = -s * J.u - (S(1) - c) * J.w;
     } else {
-      t = theta * J.axis;
+      E.setIdentity();
+      t = S(data.theta[j]) * J.axis;
     }
+    Motion& g = motion[std::size_t(j)];
     if (J.parent < 0) {
+      g.c0 << E.col(0), S(0);
+      g.c1 << E.col(1), S(0);
+      g.c2 << E.col(2), S(0);
+      g.p << t, S(0);
       data.axis.col(j) = J.axis;
       data.anchor.col(j) = J.anchor;
-      g.R = E;
-      g.p = t;
     } else {
-      const SE3Tpl<S>& G = data.joint_motion[J.parent];
-      data.axis.col(j).noalias() = G.R * J.axis;
-      data.anchor.col(j).noalias() = G.R * J.anchor;
-      data.anchor.col(j) += G.p;
-      g.p.noalias() = G.R * t;
-      g.p += G.p;
-      g.R.noalias() = G.R * E;
+      const Motion& G = motion[std::size_t(J.parent)];
+      const Column axis = G.rotate(J.axis.x(), J.axis.y(), J.axis.z());
+      const Column anchor = G.apply(J.anchor.x(), J.anchor.y(), J.anchor.z());
+      g.c0 = G.rotate(E(0, 0), E(1, 0), E(2, 0));
+      g.c1 = G.rotate(E(0, 1), E(1, 1), E(2, 1));
+      g.c2 = G.rotate(E(0, 2), E(1, 2), E(2, 2));
+      g.p = G.apply(t.x(), t.y(), t.z());
+      data.axis.col(j) = axis.template head<3>();
+      data.anchor.col(j) = anchor.template head<3>();
     }
   }
   for (int f = 0; f < model.num_frames(); ++f) {
     const FrameTpl<S>& F = model.frame(f);
+    SE3Tpl<S>& out = data.frame_pose[std::size_t(f)];
     if (F.joint < 0) {
-      data.frame_pose[f] = F.pose;
+      out = F.pose;
       continue;
     }
-    const SE3Tpl<S>& G = data.joint_motion[F.joint];
-    data.frame_pose[f].R.noalias() = G.R * F.pose.R;
-    data.frame_pose[f].p.noalias() = G.R * F.pose.p;
-    data.frame_pose[f].p += G.p;
+    const Motion& G = motion[std::size_t(F.joint)];
+    const Matrix3<S>& R = F.pose.R;
+    out.R.col(0) = G.rotate(R(0, 0), R(1, 0), R(2, 0)).template head<3>();
+    out.R.col(1) = G.rotate(R(0, 1), R(1, 1), R(2, 1)).template head<3>();
+    out.R.col(2) = G.rotate(R(0, 2), R(1, 2), R(2, 2)).template head<3>();
+    out.p = G.apply(F.pose.p.x(), F.pose.p.y(), F.pose.p.z()).template head<3>();
   }
 }
 

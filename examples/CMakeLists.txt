@@ -20,5 +20,8 @@ lego_add_example(retarget_motion)
 lego_add_example(retarget_table)
 # the main job: trains the latent models, runs the paper's experiments, writes results/ (docs/reproduction.md).
 lego_add_example(reproduce_paper)
+# the latent-space report of docs/latent.md: reconstruction and decoder distortion per model, iso-weight sweep.
+lego_add_example(latent_report)
 find_package(Threads REQUIRED)
 target_link_libraries(reproduce_paper PRIVATE Threads::Threads)
+target_link_libraries(latent_report PRIVATE Threads::Threads)

@@ -15,11 +15,13 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <map>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "cli.hpp"
 #include "lego/core/error.hpp"
 #include "lego/io/number.hpp"
 #include "lego/pipeline/csv_table.hpp"
@@ -69,54 +71,37 @@ const char* kUsage =
     "                       [--oracle N] [--epochs N] [--embedded] [--shared DIR] [--source DIR]\n"
     "       reproduce_paper --export-motions DIR [--shared DIR]\n";
 
-[[noreturn]] void bad_argument(const std::string& m) {
-  std::cerr << "reproduce_paper: " << m << "\n" << kUsage;
-  std::exit(2);
-}
-
-int parse_int(const std::string& flag, const std::string& v, int lo, int hi) {
-  long long x = 0;
-  if (io::parse_count(v, x) || x < lo || x > hi)
-    bad_argument(flag + " expects an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
-  return int(x);
-}
-
 Options parse(int argc, char** argv) {
   Options o;
-  for (int i = 1; i < argc; ++i) {
-    const std::string f = argv[i];
-    if (f == "--help" || f == "-h") {
-      std::cout << kUsage;
-      std::exit(0);
-    }
-    if (f == "--quick") { o.quick = true; continue; }
-    if (f == "--embedded") { o.embedded = true; continue; }
-    if (i + 1 >= argc) bad_argument("missing value after " + f);
-    const std::string v = argv[++i];
-    if (f == "--threads") o.threads = parse_int(f, v, 1, 256);
-    else if (f == "--out") o.out = v;
-    else if (f == "--export-motions") o.export_motions = v;
-    else if (f == "--shared") o.shared = v;
-    else if (f == "--source") o.source = v;
-    else if (f == "--runs") o.runs = parse_int(f, v, 1, 1000);
-    else if (f == "--oracle") o.oracle = parse_int(f, v, 1, 1000000);
-    else if (f == "--epochs") o.epochs = parse_int(f, v, 0, 1000000);
-    else if (f == "--iso-weight") {
-      if (io::parse_finite_double(v, o.iso_weight) || o.iso_weight < 0) bad_argument("--iso-weight expects a number >= 0");
-    } else if (f == "--acceptance") {
+  lego_examples::cli::Arguments args(argc, argv, "reproduce_paper", kUsage);
+  while (args.next()) {
+    const std::string& f = args.flag();
+    if (f == "--quick") o.quick = true;
+    else if (f == "--embedded") o.embedded = true;
+    else if (f == "--threads") o.threads = int(args.int_value(1, 256));
+    else if (f == "--out") o.out = args.value();
+    else if (f == "--export-motions") o.export_motions = args.value();
+    else if (f == "--shared") o.shared = args.value();
+    else if (f == "--source") o.source = args.value();
+    else if (f == "--runs") o.runs = int(args.int_value(1, 1000));
+    else if (f == "--oracle") o.oracle = int(args.int_value(1, 1000000));
+    else if (f == "--epochs") o.epochs = int(args.int_value(0, 1000000));
+    else if (f == "--iso-weight") o.iso_weight = args.double_value(0, std::numeric_limits<double>::infinity());
+    else if (f == "--acceptance") {
+      const std::string v = args.value();
       if (v == "paper") o.acceptance = opt::VooAcceptance::paper_radius;
       else if (v == "exact") o.acceptance = opt::VooAcceptance::exact_voronoi;
-      else bad_argument("--acceptance expects paper or exact");
+      else args.bad_argument("--acceptance expects paper or exact, got '" + v + "'");
     } else if (f == "--methods") {
       o.methods.clear();
-      std::stringstream ss(v);
+      std::stringstream ss(args.value());
       for (std::string m; std::getline(ss, m, ',');) {
         bool found = false;
         for (Method x : all_methods)
           if (m == method_name(x)) o.methods.push_back(x), found = true;
-        if (!found) bad_argument("unknown method '" + m + "'");
+        if (!found) args.bad_argument("unknown method '" + m + "'");
       }
-    } else bad_argument("unknown argument '" + f + "'");
+    } else args.unknown();
   }
   return o;
 }

@@ -9,19 +9,19 @@
 // element), L_iso = E[Tr G²]/E[Tr G]² at the data's codes and on a grid over the box the codes
 // occupy, and the mean / max condition number of G = JᵀJ at both. Writes the model in
 // lego::nn::AutoencoderTpl's text format. Exit code 0 on success, 1 on an error, 2 on bad arguments.
-#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <string>
-#include <string_view>
 #include <vector>
 
+#include "cli.hpp"
 #include "lego/core/error.hpp"
-#include "lego/io/number.hpp"
 #include "lego/nn/autoencoder.hpp"
+#include "lego/pipeline/csv_table.hpp"
 
 namespace {
 
@@ -45,120 +45,45 @@ const char* kUsage =
     "usage: train_latent --features FILE.csv --latent 2|3 --iso-weight W --seed S --out FILE\n"
     "                    [--epochs 1000] [--batch 10] [--grid N] [--history FILE.csv]\n";
 
-[[noreturn]] void bad_argument(const std::string& message) {
-  std::cerr << "train_latent: " << message << "\n" << kUsage;
-  std::exit(2);
-}
-
-long long parse_int(const std::string& flag, const std::string& text, long long lo, long long hi) {
-  long long v = 0;
-  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
-  if (ec != std::errc() || end != text.data() + text.size() || v < lo || v > hi)
-    bad_argument(flag + " expects an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got '" +
-                 text + "'");
-  return v;
-}
-
 Options parse_arguments(int argc, char** argv) {
   Options o;
-  for (int i = 1; i < argc; ++i) {
-    const std::string flag = argv[i];
-    if (flag == "--help" || flag == "-h") {
-      std::cout << kUsage;
-      std::exit(0);
-    }
-    if (i + 1 >= argc) bad_argument("missing value after " + flag);
-    const std::string value = argv[++i];
-    if (flag == "--features") o.features = value;
-    else if (flag == "--out") o.out = value;
-    else if (flag == "--history") o.history = value;
-    else if (flag == "--latent") o.latent = int(parse_int(flag, value, 2, 3));
-    else if (flag == "--epochs") o.epochs = int(parse_int(flag, value, 0, 10000000));
-    else if (flag == "--batch") o.batch = int(parse_int(flag, value, 1, 100000));
-    else if (flag == "--grid") o.grid = int(parse_int(flag, value, 2, 1000));
+  lego_examples::cli::Arguments args(argc, argv, "train_latent", kUsage);
+  while (args.next()) {
+    const std::string& flag = args.flag();
+    if (flag == "--features") o.features = args.value();
+    else if (flag == "--out") o.out = args.value();
+    else if (flag == "--history") o.history = args.value();
+    else if (flag == "--latent") o.latent = int(args.int_value(2, 3));
+    else if (flag == "--epochs") o.epochs = int(args.int_value(0, 10000000));
+    else if (flag == "--batch") o.batch = int(args.int_value(1, 100000));
+    else if (flag == "--grid") o.grid = int(args.int_value(2, 1000));
     else if (flag == "--seed") {
-      o.seed = std::uint64_t(parse_int(flag, value, 0, (1ll << 62)));
+      o.seed = std::uint64_t(args.int_value(0, (1ll << 62)));
       o.have_seed = true;
     } else if (flag == "--iso-weight") {
-      if (const char* why = io::parse_finite_double(value, o.iso_weight)) bad_argument("--iso-weight: " + std::string(why));
-      if (o.iso_weight < 0) bad_argument("--iso-weight must be ≥ 0");
+      o.iso_weight = args.double_value(0, std::numeric_limits<double>::infinity());
     } else {
-      bad_argument("unknown argument '" + flag + "'");
+      args.unknown();
     }
   }
-  if (o.features.empty()) bad_argument("--features is required");
-  if (o.out.empty()) bad_argument("--out is required");
-  if (o.latent == 0) bad_argument("--latent is required (2 or 3)");
-  if (o.iso_weight < 0) bad_argument("--iso-weight is required (0 = plain autoencoder; the paper uses 1e-7)");
-  if (!o.have_seed) bad_argument("--seed is required");
+  if (o.features.empty()) args.bad_argument("--features is required");
+  if (o.out.empty()) args.bad_argument("--out is required");
+  if (o.latent == 0) args.bad_argument("--latent is required (2 or 3)");
+  if (o.iso_weight < 0) args.bad_argument("--iso-weight is required (0 = plain autoencoder; the paper uses 1e-7)");
+  if (!o.have_seed) args.bad_argument("--seed is required");
   return o;
 }
 
-// Splits one CSV line into fields (a field may be "quoted"; no embedded quotes or commas in quotes
-// are needed by the feature files). Records each field's 1-based column.
-void split_csv(const std::string& line, std::vector<std::string_view>& fields, std::vector<std::size_t>& columns) {
-  fields.clear();
-  columns.clear();
-  std::size_t start = 0;
-  while (true) {
-    std::size_t end = line.find(',', start);
-    if (end == std::string::npos) end = line.size();
-    std::string_view f(line.data() + start, end - start);
-    std::size_t col = start + 1;
-    while (!f.empty() && io::is_space(f.front())) f.remove_prefix(1), ++col;
-    while (!f.empty() && io::is_space(f.back())) f.remove_suffix(1);
-    if (f.size() >= 2 && f.front() == '"' && f.back() == '"') f = f.substr(1, f.size() - 2), ++col;
-    fields.push_back(f);
-    columns.push_back(col);
-    if (end == line.size()) break;
-    start = end + 1;
-  }
-}
-
-// Reads the feature CSV; throws ParseError (file, line, column, what was expected).
+// Reads the feature CSV (pipeline::load_csv_table); throws ParseError naming the file unless it has
+// at least one row of 120 (screw) or 105 (DH) numbers after the id.
 Table read_features(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw ParseError(path, 0, 0, "cannot open the feature file");
-  std::string line;
-  std::size_t line_no = 0;
-  std::vector<std::string_view> fields;
-  std::vector<std::size_t> cols;
-  std::vector<std::string> header;
-  std::vector<double> values;
-  Table t;
-  while (std::getline(in, line)) {
-    ++line_no;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line.find_first_not_of(" \t") == std::string::npos) continue;
-    split_csv(line, fields, cols);
-    if (header.empty()) {
-      if (fields.size() < 2)
-        throw ParseError(path, line_no, 1, "expected a header line 'id,<feature names...>' with at least 2 columns");
-      header.assign(fields.begin(), fields.end());
-      continue;
-    }
-    if (fields.size() != header.size())
-      throw ParseError(path, line_no, 1,
-                       "expected " + std::to_string(header.size()) + " comma-separated fields (as in the header), got " +
-                           std::to_string(fields.size()));
-    if (fields[0].empty()) throw ParseError(path, line_no, 1, "expected a robot id in the first field");
-    t.ids.emplace_back(fields[0]);
-    for (std::size_t k = 1; k < fields.size(); ++k) {
-      double v = 0;
-      if (const char* why = io::parse_finite_double(fields[k], v))
-        throw ParseError(path, line_no, cols[k],
-                         std::string(why) + " for column '" + header[k] + "', got '" + std::string(fields[k].substr(0, 40)) + "'");
-      values.push_back(v);
-    }
-  }
-  if (header.empty()) throw ParseError(path, line_no + 1, 1, "expected a header line, the file is empty");
-  if (t.ids.empty()) throw ParseError(path, line_no + 1, 1, "expected at least one data row after the header");
-  const Eigen::Index width = Eigen::Index(header.size()) - 1;
+  const pipeline::CsvTable csv = pipeline::load_csv_table(path);
+  const Eigen::Index width = csv.values.cols();
   if (width != 120 && width != 105)
     throw ParseError(path, 1, 1,
                      "expected 120 (screw) or 105 (DH) feature columns after the id, got " + std::to_string(width));
-  t.x = Eigen::Map<const Eigen::MatrixXd>(values.data(), width, Eigen::Index(t.ids.size()));
-  return t;
+  if (csv.ids.empty()) throw ParseError(path, 0, 0, "expected at least one data row after the header");
+  return {csv.ids, csv.values.transpose()};
 }
 
 // Mean and max condition number of G over the columns of Z.

@@ -79,6 +79,11 @@ foreach(t IN LISTS _lego_pipeline_tests)
 endforeach()
 if(LEGO_BUILD_EXAMPLES)
   add_dependencies(test_reproduce_paper reproduce_paper)
+  # nn/ on the real data: latent_report --quick (same files for 1 and 2 threads, every output written,
+  # exit 2 / exit 1 on bad arguments / a missing CSV), and docs/latent.md's block equals docs/latent/tables.md.
+  add_test(NAME latent_report_quick
+    COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:latent_report> -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+            -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/latent_report -P ${CMAKE_CURRENT_SOURCE_DIR}/check_latent_report.cmake)
 endif()
 add_subdirectory(consumer)
 add_test(NAME umbrella_header_is_complete

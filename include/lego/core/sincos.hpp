@@ -43,9 +43,9 @@ inline void sincos_double(double x, double& s, double& c) {
 // sin and cos of x[0 .. n) into s and c, the values sincos_double gives one by one, in a loop the
 // compiler vectorises (forward kinematics needs every joint's pair before it composes anything).
 inline void sincos_n(const double* x, double* s, double* c, int n) {
-  bool reduced = true;
-  for (int i = 0; i < n; ++i) reduced &= std::abs(x[i]) < 1e5;
-  if (!reduced) {
+  int outside = 0;  // counted rather than and-ed so that this loop vectorises too
+  for (int i = 0; i < n; ++i) outside += !(std::abs(x[i]) < 1e5);
+  if (outside) {
     for (int i = 0; i < n; ++i) sincos_double(x[i], s[i], c[i]);
     return;
   }

@@ -2,6 +2,7 @@
 // Forward kinematics over a screw tree (product of exponentials) and its Jacobians.
 // None of these allocate: every output lives in Data or in the caller's matrix.
 #include <cmath>
+#include <limits>
 
 #include "lego/core/sincos.hpp"
 #include "lego/kinematics/data.hpp"
@@ -32,16 +33,22 @@ void check_configuration(const ModelTpl<S>& model, const Eigen::MatrixBase<D>& q
 // Throws InvalidArgument if q has the wrong size or a non-finite entry.
 template <class S, class D>
 void fk(const ModelTpl<S>& model, DataTpl<S>& data, const Eigen::MatrixBase<D>& q) {
-  detail::check_configuration(model, q);
   const auto& screws = model.screws();
   const int n = model.num_joints();
+  if (q.size() != n) throw InvalidArgument("kinematics: configuration size differs from the model's joint count");
+  // check_configuration's finiteness test, fused into the pass that forms θ.
+  int non_finite = 0;
+  for (int j = 0; j < n; ++j) {
+    non_finite += !(std::abs(q[j]) <= std::numeric_limits<typename D::Scalar>::max());
+    data.theta[j] = double(S(q[j]) - screws[j].reference);
+  }
+  if (non_finite) throw InvalidArgument("kinematics: configuration is not finite");
+  lego::detail::sincos_n(data.theta.data(), data.sin_theta.data(), data.cos_theta.data(), n);
   using Motion = detail::PaddedMotion<S>;
   using Column = typename Motion::Column;
   auto& motion = data.padded_motion;
-  for (int j = 0; j < n; ++j) data.theta[j] = double(S(q[j]) - screws[j].reference);
-  lego::detail::sincos_n(data.theta.data(), data.sin_theta.data(), data.cos_theta.data(), n);
-  for (int j = 0; j < n; ++j) {
-    const detail::ScrewConstants<S>& J = screws[j];
+  for (const int j : model.level_order()) {
+    const detail::ScrewConstants<S>& J = screws[std::size_t(j)];
     // g_j = g_parent · exp([S_j] θ) with S_j the joint's reference screw, exp = (E, t). (Composing on
     // the left with the current world screw instead is equal in exact arithmetic, but feeds each
     // rotation's rounding back into the next axis and doubles the error per joint.)

@@ -4,6 +4,7 @@
 // Every joint is given by its world-frame axis and anchor at the reference configuration q = ref
 // (so the reference configuration is the zero of every joint's displacement θ = q - ref). Frames
 // (bodies, sites, points of interest) are attached to the last joint on their path from the base.
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -88,6 +89,17 @@ class ModelTpl {
       const Vector3<Scalar> u = J.axis.cross(J.anchor);
       screws_.push_back({J.axis, J.anchor, u, J.axis.cross(u), J.reference, J.parent, J.type});
     }
+    // Joints by depth in the tree (ties in index order): still parents first, and the joints of one
+    // depth on different branches (the two arms) come one after the other, so forward kinematics can
+    // overlap the chains instead of waiting on one joint after the other along a single arm.
+    level_order_.resize(std::size_t(n));
+    std::vector<int> depth(std::size_t(n), 0);
+    for (int j = 0; j < n; ++j) {
+      level_order_[std::size_t(j)] = j;
+      if (joints_[j].parent >= 0) depth[std::size_t(j)] = depth[std::size_t(joints_[j].parent)] + 1;
+    }
+    std::stable_sort(level_order_.begin(), level_order_.end(),
+                     [&](int a, int b) { return depth[std::size_t(a)] < depth[std::size_t(b)]; });
     for (const Frame& f : frames_) {
       if (f.joint < -1 || f.joint >= n) throw InvalidArgument("frame '" + f.name + "': joint index out of range");
       if (!f.pose.R.allFinite() || !f.pose.p.allFinite()) throw InvalidArgument("frame '" + f.name + "': pose must be finite");
@@ -112,6 +124,8 @@ class ModelTpl {
     return false;
   }
 
+  // Every joint once, parents before children, ordered by depth in the tree (see the constructor).
+  const std::vector<int>& level_order() const { return level_order_; }
   // Precomputed per-joint constants of forward kinematics, in joint order.
   const std::vector<detail::ScrewConstants<Scalar>>& screws() const { return screws_; }
 
@@ -146,7 +160,7 @@ class ModelTpl {
   }
   std::vector<Joint> joints_;
   std::vector<Frame> frames_;
-  std::vector<int> path_, path_offset_{0};
+  std::vector<int> path_, path_offset_{0}, level_order_;
   std::vector<detail::ScrewConstants<Scalar>> screws_;
 };
 

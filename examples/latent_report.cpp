@@ -41,6 +41,7 @@
 #include <vector>
 
 #include "cli.hpp"
+#include "doc_block.hpp"
 #include "lego/core/error.hpp"
 #include "lego/core/rng.hpp"
 #include "lego/nn/autoencoder.hpp"
@@ -473,14 +474,6 @@ void write_file(const fs::path& p, const std::string& text) {
   if (!out) throw Error("cannot write '" + p.string() + "'");
 }
 
-std::string read_file(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  if (!in) throw Error("cannot open '" + p.string() + "'");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 using Clock = std::chrono::steady_clock;
 
 int run(const Options& o) {
@@ -670,12 +663,7 @@ int run(const Options& o) {
   bool doc_updated = false;
   if (o.out.empty() || fs::weakly_canonical(out) == fs::weakly_canonical(default_out)) {
     const fs::path doc = source / "docs" / "latent.md";
-    std::string text = read_file(doc);
-    const std::size_t b = text.find(kBegin), e = text.find(kEnd);
-    if (b == std::string::npos || e == std::string::npos || e < b)
-      throw Error(doc.string() + ": no '" + kBegin + "' ... '" + kEnd + "' block to rewrite");
-    text = text.substr(0, b + std::string(kBegin).size()) + "\n" + block("latent/") + text.substr(e);
-    write_file(doc, text);
+    lego_examples::rewrite_doc_block(doc.string(), kBegin, kEnd, block("latent/"));
     doc_updated = true;
   }
   std::fprintf(stderr, "[%6.1f s] wrote %s (tables.md, %zu SVGs, models/)%s\n", elapsed(), out.string().c_str(), figures.size(),

@@ -19,6 +19,7 @@
 #include <string_view>
 #include <vector>
 
+#include "doc_block.hpp"
 #include "lego/design/curation.hpp"
 #include "lego/design/decode.hpp"
 #include "lego/design/screw_features.hpp"
@@ -183,19 +184,7 @@ int main(int argc, char** argv) {
     t << summary;
     const std::string table = t.str();
     std::fputs(table.c_str(), stdout);
-    if (!write_path.empty()) {
-      std::ifstream in(write_path);
-      if (!in) throw Error(write_path + ": cannot read");
-      std::stringstream ss;
-      ss << in.rdbuf();
-      std::string doc = ss.str();
-      const std::size_t b = doc.find(kBegin), e = doc.find(kEnd);
-      if (b == std::string::npos || e == std::string::npos || e < b) throw Error(write_path + ": no retarget_table markers");
-      doc.replace(b, e - b, std::string(kBegin) + "\n" + table);
-      std::ofstream out(write_path, std::ios::binary);
-      out << doc;
-      if (!out) throw Error(write_path + ": cannot write");
-    }
+    if (!write_path.empty()) lego_examples::rewrite_doc_block(write_path, kBegin, kEnd, table);
     return failures ? 2 : 0;
   } catch (const std::exception& e) {
     return fail(e.what());

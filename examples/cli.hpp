@@ -11,7 +11,6 @@
 //     else if (args.flag() == "--epochs") epochs = int(args.int_value(0, 1000000));
 //     else args.unknown();
 //   }
-#include <charconv>
 #include <cmath>
 #include <cstdlib>
 #include <iostream>
@@ -19,7 +18,7 @@
 #include <system_error>
 #include <utility>
 
-#include "lego/io/number.hpp"
+#include "lego/core/number.hpp"
 
 namespace lego_examples::cli {
 
@@ -66,23 +65,19 @@ class Arguments {
       bad_argument(flag + " expects an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got '" + text + "'");
     return v;
   }
-  // `text` as a finite number in [lo, hi] (lego::io::parse_finite_double), or bad_argument() naming `flag`.
+  // `text` as a finite number in [lo, hi] (lego::parse_finite_double), or bad_argument() naming `flag`.
   double parse_double(const std::string& flag, const std::string& text, double lo, double hi) const {
     double v = 0;
-    if (const char* why = lego::io::parse_finite_double(text, v)) bad_argument(flag + ": " + why + ", got '" + text + "'");
+    if (const char* why = lego::parse_finite_double(text, v)) bad_argument(flag + ": " + why + ", got '" + text + "'");
     if (v < lo || v > hi) {
-      const std::string range = std::isinf(hi) ? "≥ " + number(lo) : "in [" + number(lo) + ", " + number(hi) + "]";
+      const std::string range = std::isinf(hi) ? "≥ " + lego::format_number(lo)
+                                               : "in [" + lego::format_number(lo) + ", " + lego::format_number(hi) + "]";
       bad_argument(flag + " expects a number " + range + ", got '" + text + "'");
     }
     return v;
   }
 
  private:
-  static std::string number(double v) {
-    char buf[32];
-    return std::string(buf, std::to_chars(buf, buf + sizeof buf, v).ptr);
-  }
-
   int argc_;
   char** argv_;
   std::string program_, usage_;

@@ -3,7 +3,6 @@
 // motion, at every frame or at frame K (0-based), in file units times S (CMU files: 0.056444 m/unit).
 // With --csv the output is exactly "frame,joint,x,y,z" rows; without, a summary and an aligned table.
 #include <algorithm>
-#include <charconv>
 #include <cstdio>
 #include <optional>
 #include <string>
@@ -11,7 +10,7 @@
 
 #include "lego/io/bvh.hpp"
 #include "lego/io/bvh_fk.hpp"
-#include "lego/io/number.hpp"
+#include "lego/core/number.hpp"
 
 namespace {
 
@@ -20,13 +19,6 @@ const char* const kUsage = "usage: inspect_motion FILE.bvh [--frame K] [--csv] [
 int fail(const std::string& message) {
   std::fprintf(stderr, "inspect_motion: %s\n%s", message.c_str(), kUsage);
   return 1;
-}
-
-// Shortest text that reads back as the same double.
-void append_number(std::string& out, double v) {
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  out.append(buf, r.ptr);
 }
 
 }  // namespace
@@ -45,11 +37,11 @@ int main(int argc, char** argv) {
       const std::string_view v = argv[++i];
       if (a == "--frame") {
         long long k = 0;
-        if (const char* why = lego::io::parse_count(v, k))
+        if (const char* why = lego::parse_count(v, k))
           return fail(std::string("--frame '") + std::string(v) + "': " + why);
         frame = k;
       } else {
-        if (const char* why = lego::io::parse_finite_double(v, scale))
+        if (const char* why = lego::parse_finite_double(v, scale))
           return fail(std::string("--scale '") + std::string(v) + "': " + why);
         if (!(scale > 0)) return fail("--scale must be positive");
       }
@@ -101,7 +93,7 @@ int main(int argc, char** argv) {
           out += motion.joints[j].name;
           for (int c = 0; c < 3; ++c) {
             out += ',';
-            append_number(out, p[c]);
+            lego::append_number(out, p[c]);
           }
           out += '\n';
         } else {

@@ -23,7 +23,7 @@
 
 #include "cli.hpp"
 #include "lego/core/error.hpp"
-#include "lego/io/number.hpp"
+#include "lego/core/number.hpp"
 #include "lego/pipeline/csv_table.hpp"
 #include "lego/pipeline/design_mjcf.hpp"
 #include "lego/pipeline/experiments.hpp"

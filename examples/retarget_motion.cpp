@@ -19,7 +19,7 @@
 #include "lego/design/decode.hpp"
 #include "lego/design/screw_features.hpp"
 #include "lego/io/load_robot.hpp"
-#include "lego/io/number.hpp"
+#include "lego/core/number.hpp"
 #include "lego/metrics/mpjpe.hpp"
 #include "lego/pipeline/csv_table.hpp"
 #include "lego/pipeline/objective.hpp"
@@ -195,7 +195,7 @@ int main(int argc, char** argv) {
       else if (a == "--fps" || a == "--scale") {
         const std::string v = value();
         double x = 0;
-        if (const char* why = io::parse_finite_double(v, x)) return fail(std::string(a) + " '" + v + "': " + why);
+        if (const char* why = lego::parse_finite_double(v, x)) return fail(std::string(a) + " '" + v + "': " + why);
         if (!(x > 0)) return fail(std::string(a) + " must be positive");
         (a == "--fps" ? fps : scale_override) = x;
       } else if (a == "-h" || a == "--help") {

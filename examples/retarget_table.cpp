@@ -23,7 +23,7 @@
 #include "lego/design/curation.hpp"
 #include "lego/design/decode.hpp"
 #include "lego/design/screw_features.hpp"
-#include "lego/io/number.hpp"
+#include "lego/core/number.hpp"
 #include "lego/metrics/mpjpe.hpp"
 #include "lego/pipeline/csv_table.hpp"
 #include "lego/pipeline/objective.hpp"
@@ -61,7 +61,7 @@ int main(int argc, char** argv) {
     } else if (a == "--write" && i + 1 < argc) {
       write_path = argv[++i];
     } else if (a == "--fps" && i + 1 < argc) {
-      if (const char* why = io::parse_finite_double(argv[++i], fps)) return fail(std::string("--fps: ") + why);
+      if (const char* why = lego::parse_finite_double(argv[++i], fps)) return fail(std::string("--fps: ") + why);
     } else {
       return fail("unknown argument '" + std::string(a) + "'");
     }

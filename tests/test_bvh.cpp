@@ -3,7 +3,6 @@
 
 #include <boost/test/unit_test.hpp>
 
-#include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -14,6 +13,7 @@
 
 #include <Eigen/Geometry>
 
+#include "lego/core/number.hpp"
 #include "lego/core/rng.hpp"
 #include "lego/io/bvh.hpp"
 #include "lego/io/bvh_fk.hpp"
@@ -193,9 +193,7 @@ BOOST_AUTO_TEST_CASE(every_channel_order_matches_a_transform_chain) {
   for (int f = 0; f < frames; ++f) {
     for (int c = 0; c < 6 + 18; ++c) {
       const double v = c < 3 ? rng.uniform(-50, 50) : rng.uniform(-180, 180);
-      char buf[64];
-      const auto r = std::to_chars(buf, buf + sizeof buf, v);  // shortest round-trip form
-      text.append(buf, r.ptr);
+      lego::append_number(text, v);  // shortest round-trip form
       text += c + 1 < 24 ? " " : "\n";
       values.push_back(v);
     }

@@ -8,6 +8,8 @@
 
 #include <boost/mpl/list.hpp>
 
+#include <Eigen/Geometry>
+
 #include "lego/core/rng.hpp"
 #include "lego/core/scalar.hpp"
 #include "lego/metrics/mpjpe.hpp"

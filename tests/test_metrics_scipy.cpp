@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Geometry>
+
 #include "lego/core/rng.hpp"
 #include "lego/metrics/mpjpe.hpp"
 #include "lego/metrics/procrustes.hpp"

@@ -4,7 +4,6 @@
 // lego's autoencoder losses, gradients and Adam steps against PyTorch (tests/torch_reference.py,
 // float64, torch.autograd with the exact decoder Jacobian). Skipped, with a message, when no python3
 // with torch is found.
-#include <charconv>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -14,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "lego/io/number.hpp"
+#include "lego/core/number.hpp"
 #include "lego/nn/adam.hpp"
 #include "lego/nn/autoencoder.hpp"
 
@@ -33,9 +32,8 @@ std::string torch_python() { return LEGO_TORCH_PYTHON; }
 void put(std::ostream& out, const std::string& key, const double* v, Eigen::Index n) {
   out << key;
   for (Eigen::Index i = 0; i < n; ++i) {
-    char buf[64];
-    const auto r = std::to_chars(buf, buf + sizeof buf, v[i]);
-    out << ' ' << std::string_view(buf, std::size_t(r.ptr - buf));
+    out << ' ';
+    lego::write_number(out, v[i]);
   }
   out << '\n';
 }
@@ -49,12 +47,12 @@ std::map<std::string, Eigen::VectorXd> read_results(const std::string& path) {
   while (std::getline(in, line)) {
     ++line_no;
     std::size_t pos = 0;
-    const std::string key(io::next_token(line, pos));
+    const std::string key(lego::next_token(line, pos));
     if (key.empty()) continue;
     std::vector<double> values;
-    const io::TextLocation where{&path, line_no, 0};
-    for (std::string_view tok = io::next_token(line, pos); !tok.empty(); tok = io::next_token(line, pos))
-      values.push_back(io::to_finite_double(tok, where, key));
+    const lego::TextLocation where{&path, line_no, 0};
+    for (std::string_view tok = lego::next_token(line, pos); !tok.empty(); tok = lego::next_token(line, pos))
+      values.push_back(lego::to_finite_double(tok, where, key));
     out[key] = Eigen::Map<Eigen::VectorXd>(values.data(), Eigen::Index(values.size()));
   }
   return out;

@@ -16,7 +16,7 @@
 
 #include "lego/io/mjcf.hpp"
 #include "lego/io/xml.hpp"
-#include "lego/io/number.hpp"
+#include "lego/core/number.hpp"
 
 #ifdef LEGO_HAVE_MUJOCO
 #include <mujoco/mujoco.h>
@@ -68,7 +68,7 @@ BOOST_AUTO_TEST_CASE(quick_run_writes_every_output) {
   for (std::size_t r = 1; r < rows.size(); ++r) {
     BOOST_TEST_REQUIRE(rows[r].size() == rows[0].size(), "row " << r);
     double mean = 0;
-    BOOST_TEST(!io::parse_finite_double(rows[r][2], mean), "row " << r << " mean '" << rows[r][2] << "'");
+    BOOST_TEST(!lego::parse_finite_double(rows[r][2], mean), "row " << r << " mean '" << rows[r][2] << "'");
     BOOST_TEST(mean > 0);
   }
   for (const char* m : {"baseline", "dh_isoae", "screw_isoae", "screw_ae", "screw_isoae_3d"})

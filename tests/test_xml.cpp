@@ -5,7 +5,7 @@
 // location of every node, and an error (with file, line, column) for each malformation.
 #include <string>
 
-#include "lego/io/number.hpp"
+#include "lego/core/number.hpp"
 #include "lego/io/xml.hpp"
 
 namespace xml = lego::io::xml;
@@ -143,14 +143,14 @@ BOOST_AUTO_TEST_CASE(numbers_are_finite_and_exact) {
     BOOST_TEST(e.message().find("finite") != std::string::npos);
   }
   double x = 0;
-  BOOST_TEST(lego::io::parse_finite_double("0.1", x) == nullptr);
+  BOOST_TEST(lego::parse_finite_double("0.1", x) == nullptr);
   BOOST_TEST(x == 0.1);  // correctly rounded, whatever the locale
-  BOOST_TEST(lego::io::parse_finite_double("1e999", x) != nullptr);
-  BOOST_TEST(lego::io::parse_finite_double("+-1", x) != nullptr);
+  BOOST_TEST(lego::parse_finite_double("1e999", x) != nullptr);
+  BOOST_TEST(lego::parse_finite_double("+-1", x) != nullptr);
   long long n = 0;
-  BOOST_TEST(lego::io::parse_count("42", n) == nullptr);
+  BOOST_TEST(lego::parse_count("42", n) == nullptr);
   BOOST_TEST(n == 42);
-  BOOST_TEST(lego::io::parse_count("-3", n) != nullptr);
+  BOOST_TEST(lego::parse_count("-3", n) != nullptr);
 }
 
 BOOST_AUTO_TEST_CASE(many_attributes_stay_linear_and_duplicates_are_found) {

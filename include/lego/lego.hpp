@@ -7,7 +7,7 @@
 #include "lego/core/scalar.hpp"
 #include "lego/core/sincos.hpp"
 
-#include "lego/lie/conventions.hpp"
+#include "lego/core/types.hpp"
 #include "lego/lie/screw.hpp"
 #include "lego/lie/se3.hpp"
 #include "lego/lie/so3.hpp"
@@ -33,7 +33,7 @@
 #include "lego/io/bvh_fk.hpp"
 #include "lego/io/load_robot.hpp"
 #include "lego/io/mjcf.hpp"
-#include "lego/io/number.hpp"
+#include "lego/core/number.hpp"
 #include "lego/io/robot.hpp"
 #include "lego/io/urdf.hpp"
 #include "lego/io/xml.hpp"

@@ -16,8 +16,8 @@
 #include <Eigen/Core>
 
 #include "lego/core/error.hpp"
-#include "lego/io/number.hpp"
-#include "lego/lie/conventions.hpp"
+#include "lego/core/number.hpp"
+#include "lego/core/types.hpp"
 
 namespace lego::io {
 

@@ -19,7 +19,7 @@
 #include <vector>
 
 #include "lego/core/error.hpp"
-#include "lego/io/number.hpp"
+#include "lego/core/number.hpp"
 
 namespace lego::io::xml {
 

@@ -1,5 +1,9 @@
 #pragma once
-// SE(3): rigid transforms as (R, p), their exponential, logarithm and adjoint (twist order [ω; v]).
+// SE(3): rigid transforms as (R, p), their exponential, logarithm and adjoint. Conventions
+// (docs/conventions.md): twists and screw axes are [ω; v], angular part first (Modern Robotics
+// order); the product of exponentials is the space-frame form T(θ) = exp([S1]θ1) ··· exp([Sn]θn) M;
+// rotations act on column vectors and map body coordinates to world coordinates; angles are radians
+// and lengths metres unless a file format says otherwise.
 #include "lego/lie/so3.hpp"
 
 namespace lego {

@@ -5,7 +5,9 @@
 #include <cmath>
 
 #include "lego/core/scalar.hpp"
-#include "lego/lie/conventions.hpp"
+#include <Eigen/Geometry>
+
+#include "lego/core/types.hpp"
 
 namespace lego::so3 {
 
@@ -137,3 +139,15 @@ Vector3<typename Derived::Scalar> log(const Eigen::MatrixBase<Derived>& R,
 }
 
 }  // namespace lego::so3
+
+namespace lego {
+
+// The rotation of the unit quaternion (w, x, y, z); the quaternion is normalised first. lego writes
+// quaternions (w, x, y, z) wherever it reads or writes one, as MJCF does (Eigen's constructor takes
+// the same order; its coeffs() storage is x, y, z, w).
+template <class Scalar>
+Matrix3<Scalar> rotation_from_wxyz(Scalar w, Scalar x, Scalar y, Scalar z) {
+  return Eigen::Quaternion<Scalar>(w, x, y, z).normalized().toRotationMatrix();
+}
+
+}  // namespace lego

@@ -11,7 +11,7 @@
 #include <Eigen/Core>
 
 #include "lego/core/error.hpp"
-#include "lego/lie/conventions.hpp"
+#include "lego/core/types.hpp"
 #include "lego/metrics/procrustes.hpp"
 
 namespace lego::metrics {

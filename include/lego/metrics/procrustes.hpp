@@ -11,7 +11,7 @@
 
 #include "lego/core/error.hpp"
 #include "lego/core/scalar.hpp"
-#include "lego/lie/conventions.hpp"
+#include "lego/core/types.hpp"
 
 namespace lego::metrics {
 

@@ -9,7 +9,7 @@
 #include <Eigen/Core>
 
 #include "lego/core/error.hpp"
-#include "lego/lie/conventions.hpp"
+#include "lego/core/types.hpp"
 
 namespace lego::nn {
 

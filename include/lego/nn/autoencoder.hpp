@@ -66,8 +66,8 @@ class AutoencoderTpl {
     detail::LineReader reader(in, source);
     const std::string_view text = reader.next("'lego-autoencoder 1'");
     std::size_t pos = 0;
-    const std::string_view magic = io::next_token(text, pos);
-    const std::string_view version = io::next_token(text, pos);
+    const std::string_view magic = lego::next_token(text, pos);
+    const std::string_view version = lego::next_token(text, pos);
     if (magic != "lego-autoencoder" || version != "1")
       reader.fail_at(magic, "expected the header 'lego-autoencoder 1', got '" + std::string(text.substr(0, 40)) + "'");
     reader.expect_end(text, pos);

@@ -29,8 +29,8 @@
 
 #include "lego/core/error.hpp"
 #include "lego/core/rng.hpp"
-#include "lego/io/number.hpp"
-#include "lego/lie/conventions.hpp"
+#include "lego/core/number.hpp"
+#include "lego/core/types.hpp"
 
 namespace lego::nn {
 
@@ -66,7 +66,7 @@ class LineReader {
       ++line_no_;
       if (!line_.empty() && line_.back() == '\r') line_.pop_back();
       std::size_t p = 0;
-      while (p < line_.size() && io::is_space(line_[p])) ++p;
+      while (p < line_.size() && lego::is_space(line_[p])) ++p;
       if (p < line_.size() && line_[p] != '#') return line_;
     }
     fail(line_no_ + 1, 1, std::string("unexpected end of file, expected ") + expected);
@@ -84,17 +84,17 @@ class LineReader {
   long long keyword_count(const char* keyword) {
     const std::string_view text = next(keyword);
     std::size_t pos = 0;
-    const std::string_view key = io::next_token(text, pos);
+    const std::string_view key = lego::next_token(text, pos);
     if (key != keyword) fail_at(key, std::string("expected '") + keyword + "', got '" + std::string(key) + "'");
-    const std::string_view tok = io::next_token(text, pos);
+    const std::string_view tok = lego::next_token(text, pos);
     long long value = 0;
-    if (const char* why = io::parse_count(tok, value)) fail_at(tok.empty() ? key : tok, why);
+    if (const char* why = lego::parse_count(tok, value)) fail_at(tok.empty() ? key : tok, why);
     expect_end(text, pos);
     return value;
   }
   // Throws unless only whitespace follows `pos` on the current line.
   void expect_end(std::string_view text, std::size_t pos) const {
-    const std::string_view extra = io::next_token(text, pos);
+    const std::string_view extra = lego::next_token(text, pos);
     if (!extra.empty()) fail_at(extra, "expected the end of the line, got '" + std::string(extra) + "'");
   }
   const std::string& source() const { return source_; }
@@ -162,13 +162,6 @@ void load_from_file(T& obj, const std::string& path) {
   std::ifstream in(path);
   if (!in) throw ParseError(path, 0, 0, "cannot open the file");
   obj.load(in, path);
-}
-
-// Writes v as the shortest decimal that reads back to the identical double.
-inline void write_exact(std::ostream& out, double v) {
-  char buf[64];
-  const auto res = std::to_chars(buf, buf + sizeof buf, v);
-  out.write(buf, res.ptr - buf);
 }
 
 }  // namespace detail
@@ -268,7 +261,7 @@ class MlpTpl {
     for (int w : kWidths) out << ' ' << w;
     out << "\nparams " << kNumParams << '\n';
     for (Eigen::Index i = 0; i < kNumParams; ++i) {
-      detail::write_exact(out, double(params_[i]));
+      write_number(out, double(params_[i]));
       out << '\n';
     }
     if (!out) throw Error("could not write the MLP");
@@ -283,8 +276,8 @@ class MlpTpl {
     {
       const std::string_view text = reader.next("'lego-mlp 1'");
       std::size_t pos = 0;
-      const std::string_view magic = io::next_token(text, pos);
-      const std::string_view version = io::next_token(text, pos);
+      const std::string_view magic = lego::next_token(text, pos);
+      const std::string_view version = lego::next_token(text, pos);
       if (magic != "lego-mlp" || version != "1")
         reader.fail_at(magic, "expected the header 'lego-mlp 1', got '" + std::string(text.substr(0, 40)) + "'");
       reader.expect_end(text, pos);
@@ -292,12 +285,12 @@ class MlpTpl {
     {
       const std::string_view text = reader.next("'widths ...'");
       std::size_t pos = 0;
-      const std::string_view key = io::next_token(text, pos);
+      const std::string_view key = lego::next_token(text, pos);
       if (key != "widths") reader.fail_at(key, "expected 'widths', got '" + std::string(key) + "'");
       for (int w : kWidths) {
-        const std::string_view tok = io::next_token(text, pos);
+        const std::string_view tok = lego::next_token(text, pos);
         long long v = 0;
-        if (const char* why = io::parse_count(tok, v)) reader.fail_at(tok.empty() ? key : tok, why);
+        if (const char* why = lego::parse_count(tok, v)) reader.fail_at(tok.empty() ? key : tok, why);
         if (v != w) reader.fail_at(tok, "expected width " + std::to_string(w) + ", got " + std::string(tok));
       }
       reader.expect_end(text, pos);
@@ -309,9 +302,9 @@ class MlpTpl {
     for (Eigen::Index i = 0; i < kNumParams; ++i) {
       const std::string_view text = reader.next("a parameter value");
       std::size_t pos = 0;
-      const std::string_view tok = io::next_token(text, pos);
+      const std::string_view tok = lego::next_token(text, pos);
       double v = 0;
-      if (const char* why = io::parse_finite_double(tok, v))
+      if (const char* why = lego::parse_finite_double(tok, v))
         reader.fail_at(tok, std::string(why) + " for parameter " + std::to_string(i) + ", got '" +
                                 std::string(tok.substr(0, 40)) + "'");
       reader.expect_end(text, pos);

@@ -7,7 +7,7 @@
 
 #include "lego/core/error.hpp"
 #include "lego/core/rng.hpp"
-#include "lego/lie/conventions.hpp"
+#include "lego/core/types.hpp"
 
 namespace lego::opt {
 

@@ -30,7 +30,7 @@
 
 #include "lego/core/error.hpp"
 #include "lego/core/rng.hpp"
-#include "lego/lie/conventions.hpp"
+#include "lego/core/types.hpp"
 #include "lego/opt/batch_evaluate.hpp"
 #include "lego/opt/box.hpp"
 

@@ -15,7 +15,7 @@
 #include <Eigen/Core>
 
 #include "lego/core/error.hpp"
-#include "lego/io/number.hpp"
+#include "lego/core/number.hpp"
 
 namespace lego::pipeline {
 
@@ -33,13 +33,6 @@ struct CsvTable {
     throw ParseError(source, 0, 0, "missing the '# " + key + " ...' line");
   }
 };
-
-// The shortest decimal text of v that reads back to exactly v.
-inline std::string format_number(double v) {
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
-}
 
 namespace detail {
 inline std::vector<std::string_view> split_commas(std::string_view line) {
@@ -73,8 +66,8 @@ inline CsvTable parse_csv_table(std::string_view text, const std::string& source
     if (line.front() == '#') {
       std::string_view rest = line.substr(1);
       std::size_t p = 0;
-      const std::string key(io::next_token(rest, p));
-      while (p < rest.size() && io::is_space(rest[p])) ++p;
+      const std::string key(lego::next_token(rest, p));
+      while (p < rest.size() && lego::is_space(rest[p])) ++p;
       t.comments.emplace_back(key, std::string(rest.substr(p)));
       continue;
     }
@@ -92,7 +85,7 @@ inline CsvTable parse_csv_table(std::string_view text, const std::string& source
     std::size_t column = fields[0].size() + 2;
     for (std::size_t i = 1; i < fields.size(); ++i) {
       double v = 0;
-      if (const char* why = io::parse_finite_double(fields[i], v))
+      if (const char* why = lego::parse_finite_double(fields[i], v))
         throw ParseError(source, line_no, column, std::string(why) + " in column '" + t.header[i] + "'");
       numbers.push_back(v);
       column += fields[i].size() + 1;

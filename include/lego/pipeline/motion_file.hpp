@@ -48,7 +48,7 @@ inline retarget::HumanMotion motion_from_table(const CsvTable& t, const std::str
     throw ParseError(source, 0, 0, "expected at least one frame of 21 values (neck and 6 JOI)");
   auto number = [&](const std::string& key) {
     double v = 0;
-    if (io::parse_finite_double(t.comment(key, source), v)) throw ParseError(source, 0, 0, "'# " + key + "' is not a number");
+    if (lego::parse_finite_double(t.comment(key, source), v)) throw ParseError(source, 0, 0, "'# " + key + "' is not a number");
     return v;
   };
   retarget::HumanMotion m;
@@ -57,7 +57,7 @@ inline retarget::HumanMotion motion_from_table(const CsvTable& t, const std::str
   m.source_frames = int(number("source_frames"));
   m.max_pelvis_tilt = number("max_pelvis_tilt");
   double facing[9];
-  io::to_finite_doubles(t.comment("facing", source), facing, 9, io::TextLocation{&source, 0, 0}, "facing");
+  lego::to_finite_doubles(t.comment("facing", source), facing, 9, lego::TextLocation{&source, 0, 0}, "facing");
   for (int r = 0; r < 3; ++r)
     for (int c = 0; c < 3; ++c) m.facing(r, c) = facing[3 * r + c];
   const Eigen::Index F = t.values.rows();

@@ -21,7 +21,7 @@
 #include "lego/core/scalar.hpp"
 #include "lego/io/bvh.hpp"
 #include "lego/io/bvh_fk.hpp"
-#include "lego/lie/conventions.hpp"
+#include "lego/core/types.hpp"
 
 namespace lego::retarget {
 

@@ -1,16 +1,19 @@
 #pragma once
-// Locale-independent number parsing (std::from_chars) for the file readers, with errors that say
-// what was expected. No reader in lego uses std::stod / atof / streams for numbers.
+// Numbers as text, locale-independently: parsing with std::from_chars (errors say what was expected)
+// and the shortest decimal that reads back to the identical double (std::to_chars), so a write/read
+// round trip is exact. No reader or writer in lego uses std::stod / atof / printf / streams for the
+// numbers it must read back.
 #include <charconv>
 #include <cmath>
 #include <cstddef>
+#include <ostream>
 #include <string>
 #include <string_view>
 #include <system_error>
 
 #include "lego/core/error.hpp"
 
-namespace lego::io {
+namespace lego {
 
 // Where a token sits in a file, for error messages (1-based; 0 = unknown).
 struct TextLocation {
@@ -82,4 +85,25 @@ inline void to_finite_doubles(std::string_view text, double* out, std::size_t n,
                      "expected " + std::to_string(n) + " numbers for " + std::string(what) + ", found more");
 }
 
-}  // namespace lego::io
+// Appends the shortest decimal text of v that reads back to exactly v.
+inline void append_number(std::string& out, double v) {
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  out.append(buf, r.ptr);
+}
+
+// The shortest decimal text of v that reads back to exactly v.
+inline std::string format_number(double v) {
+  std::string s;
+  append_number(s, v);
+  return s;
+}
+
+// Writes the shortest decimal text of v that reads back to exactly v.
+inline void write_number(std::ostream& out, double v) {
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  out.write(buf, r.ptr - buf);
+}
+
+}  // namespace lego

@@ -3,11 +3,12 @@ project(lego VERSION 0.1.0 LANGUAGES CXX
         DESCRIPTION "Header-only C++17 toolkit for data-driven robot kinematic design")
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Threads REQUIRED)  # core/parallel.hpp
 
 add_library(lego INTERFACE)
 add_library(lego::lego ALIAS lego)
 target_compile_features(lego INTERFACE cxx_std_17)
-target_link_libraries(lego INTERFACE Eigen3::Eigen)
+target_link_libraries(lego INTERFACE Eigen3::Eigen Threads::Threads)
 file(GLOB_RECURSE LEGO_HEADERS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/include/lego/*.hpp)
 target_sources(lego INTERFACE
   FILE_SET HEADERS BASE_DIRS ${PROJECT_SOURCE_DIR}/include FILES ${LEGO_HEADERS})

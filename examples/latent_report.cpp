@@ -37,12 +37,12 @@
 #include <memory>
 #include <sstream>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "cli.hpp"
 #include "doc_block.hpp"
 #include "lego/core/error.hpp"
+#include "lego/core/parallel.hpp"
 #include "lego/core/rng.hpp"
 #include "lego/nn/autoencoder.hpp"
 #include "lego/pipeline/csv_table.hpp"
@@ -536,12 +536,8 @@ int run(const Options& o) {
     std::fprintf(stderr, "[%6.1f s] %3d/%zu %s, seed %d: MSE %.3g, cond mean %.3g\n", elapsed(), ++done, jobs.size(),
                  model_label(j).c_str(), j.replicate, results[i].mse, results[i].cond_mean);
   };
-  // Static split over the threads: every result depends only on its own job.
-  const int T = std::max(1, std::min<int>(o.threads, int(jobs.size())));
-  std::vector<std::thread> pool;
-  for (int t = 1; t < T; ++t) pool.emplace_back([&, t] { for (std::size_t i = std::size_t(t); i < jobs.size(); i += std::size_t(T)) work(i); });
-  for (std::size_t i = 0; i < jobs.size(); i += std::size_t(T)) work(i);
-  for (auto& th : pool) th.join();
+  // Every result depends only on its own job.
+  parallel_for(int(jobs.size()), o.threads, [&](int i, int) { work(std::size_t(i)); });
 
   auto find = [&](Family f, int w, int r) -> const Metrics& {
     for (std::size_t i = 0; i < jobs.size(); ++i)

@@ -17,6 +17,7 @@ function(lego_add_test name)
 endfunction()
 
 lego_add_test(test_core)
+lego_add_test(test_parallel)  # core/parallel.hpp: one deterministic parallel map, exceptions carried back
 lego_add_test(test_lie)
 lego_add_test(test_kinematics)
 lego_add_test(test_ik)

@@ -3,6 +3,7 @@
 // nn, opt, metrics, io) first, then the design pipeline built on it (design, retarget, pipeline).
 
 #include "lego/core/error.hpp"
+#include "lego/core/parallel.hpp"
 #include "lego/core/rng.hpp"
 #include "lego/core/scalar.hpp"
 #include "lego/core/sincos.hpp"

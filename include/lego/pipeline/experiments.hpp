@@ -13,16 +13,15 @@
 #include <chrono>
 #include <cstdint>
 #include <cstdio>
-#include <exception>
 #include <functional>
 #include <mutex>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include <Eigen/Core>
 
 #include "lego/core/error.hpp"
+#include "lego/core/parallel.hpp"
 #include "lego/core/rng.hpp"
 #include "lego/opt/box.hpp"
 #include "lego/opt/voo.hpp"
@@ -90,32 +89,6 @@ inline ObjectiveValue evaluate_method(const LatentModels& models, Method m, cons
 }
 
 namespace detail {
-// Runs job(i, worker) for i in [0, n) on `threads` workers pulling the next index; each result must
-// depend on i only. The first exception is rethrown after every worker has stopped.
-template <class F>
-void parallel_jobs(int n, int threads, F&& job) {
-  std::atomic<int> next{0};
-  std::exception_ptr error;
-  std::mutex error_mutex;
-  auto work = [&](int worker) {
-    for (int i = next++; i < n; i = next++) {
-      try {
-        job(i, worker);
-      } catch (...) {
-        std::lock_guard<std::mutex> lock(error_mutex);
-        if (!error) error = std::current_exception();
-        next = n;
-      }
-    }
-  };
-  const int T = std::max(1, std::min(threads, n));
-  std::vector<std::thread> pool;
-  for (int t = 1; t < T; ++t) pool.emplace_back(work, t);
-  work(0);
-  for (auto& th : pool) th.join();
-  if (error) std::rethrow_exception(error);
-}
-
 inline double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
@@ -157,7 +130,7 @@ inline std::vector<Cell> run_experiments(const LatentModels& models, const std::
   const auto t0 = std::chrono::steady_clock::now();
   opt::VooOptions voo = options.voo;
   voo.threads = 1;
-  detail::parallel_jobs(int(jobs.size()), options.threads, [&](int j, int worker) {
+  parallel_for(int(jobs.size()), options.threads, [&](int j, int worker) {
     const Job& job = jobs[std::size_t(j)];
     Cell& cell = cells[std::size_t(job.cell)];
     const MotionSet& set = sets[std::size_t(job.set)];
@@ -200,7 +173,7 @@ inline std::vector<double> oracle_samples(const LatentModels& models, Method m, 
   for (int i = 0; i < n; ++i) opt::sample_uniform(box, rng, Z.col(i));
   std::vector<double> values(static_cast<std::size_t>(n));
   std::vector<ObjectiveWorkspace> ws(std::size_t(std::max(1, options.threads)));
-  detail::parallel_jobs(n, options.threads, [&](int i, int worker) {
+  parallel_for(n, options.threads, [&](int i, int worker) {
     values[std::size_t(i)] = evaluate_method(models, m, Z.col(i), set, ws[std::size_t(worker)], options.objective).value;
   });
   return values;

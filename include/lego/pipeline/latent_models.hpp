@@ -4,13 +4,13 @@
 // screw IsoAE 3-D, DH IsoAE 2-D; and the methods that search them, plus the 120-D baseline.
 #include <cstdint>
 #include <string>
-#include <thread>
 #include <vector>
 #include <algorithm>
 
 #include <Eigen/Core>
 
 #include "lego/core/error.hpp"
+#include "lego/core/parallel.hpp"
 #include "lego/core/rng.hpp"
 #include "lego/design/decode.hpp"
 #include "lego/design/dh_features.hpp"
@@ -99,12 +99,8 @@ inline LatentModels train_latent_models(const Eigen::MatrixXd& screw, const Eige
       case 3: m.final_mse[3] = last(nn::train(m.dh_isoae, dh, opts(options.iso_weight, 2))); break;
     }
   };
-  // Static split over the threads: each model's weights depend only on its own seed.
-  const int T = std::max(1, std::min(options.threads, 4));
-  std::vector<std::thread> pool;
-  for (int t = 1; t < T; ++t) pool.emplace_back([&, t] { for (int i = t; i < 4; i += T) job(i); });
-  for (int i = 0; i < 4; i += T) job(i);
-  for (auto& th : pool) th.join();
+  // Each model's weights depend only on its own seed, whichever thread trains it.
+  parallel_for(4, options.threads, [&](int i, int) { job(i); });
   return m;
 }
 

@@ -1,9 +1,11 @@
-// inspect_model FILE [--csv]: every joint of an MJCF or URDF robot at its reference configuration
-// (world axis and anchor, limits), as a table or as CSV with the header of docs/formats.md.
-// An unlimited joint prints the range its file writes (0 0 when none), as MuJoCo's tables do.
+// inspect_model FILE [--csv]: every joint of an MJCF or URDF robot as the file declares it (a ball or
+// a free joint is one row, as in MuJoCo's joint table), at its reference configuration: world axis and
+// anchor, limits; as a table or as CSV with the header of docs/formats.md. An unlimited joint prints
+// the range its file writes (0 0 when none), as MuJoCo's tables do.
 #include <cstdio>
 #include <cstring>
 #include <string>
+#include <vector>
 
 #include "lego/io/load_robot.hpp"
 
@@ -24,20 +26,16 @@ int main(int argc, char** argv) {
   }
   try {
     const lego::io::Robot robot = lego::io::load_robot(file);
-    const lego::kinematics::Model& m = robot.model;
+    const std::vector<lego::io::DeclaredJoint> joints = robot.declared_joints();
     if (csv) std::printf("joint,type,body,axis_x,axis_y,axis_z,anchor_x,anchor_y,anchor_z,limited,lower,upper\n");
     else
-      std::printf("# %s: %d joints, %zu bodies, %s base\n", robot.name.c_str(), m.num_joints(), robot.bodies.size(),
-                  robot.floating_base ? "floating" : "fixed");
+      std::printf("# %s: %zu joints (%d model joints), %zu bodies, %s base\n", robot.name.c_str(), joints.size(),
+                  robot.model.num_joints(), robot.bodies.size(), robot.floating_base ? "floating" : "fixed");
     const char* fmt = csv ? "%s,%s,%s,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%d,%.12g,%.12g\n"
                           : "%-28s %-5s %-28s % .6f % .6f % .6f  % .6f % .6f % .6f  %d % .6f % .6f\n";
-    for (int j = 0; j < m.num_joints(); ++j) {
-      const lego::kinematics::Joint& J = m.joint(j);
-      const bool hinge = J.type == lego::kinematics::JointType::revolute;
-      std::printf(fmt, J.name.c_str(), hinge ? "hinge" : "slide", robot.bodies[robot.sources[j].body].name.c_str(),
-                  J.axis.x(), J.axis.y(), J.axis.z(), J.anchor.x(), J.anchor.y(), J.anchor.z(), int(J.limited),
-                  J.limited ? J.lower : robot.sources[j].range_lower, J.limited ? J.upper : robot.sources[j].range_upper);
-    }
+    for (const lego::io::DeclaredJoint& J : joints)
+      std::printf(fmt, J.name.c_str(), lego::io::declared_type_name(J.type), robot.bodies[std::size_t(J.body)].name.c_str(),
+                  J.axis.x(), J.axis.y(), J.axis.z(), J.anchor.x(), J.anchor.y(), J.anchor.z(), int(J.limited), J.lower, J.upper);
   } catch (const lego::Error& e) {
     std::fprintf(stderr, "inspect_model: %s\n", e.what());
     return 1;

@@ -34,7 +34,7 @@ const char* toy_urdf = R"(<robot name="toy">
   <joint name="r_hand_fixed" type="fixed"><parent link="r_fore"/><child link="r_hand"/><origin xyz="0 0 -0.25"/></joint>
 </robot>)";
 
-lego::io::Robot toy() { return lego::io::urdf::detail::read(lego::io::xml::parse(toy_urdf, "toy.urdf")); }
+lego::io::Robot toy() { return lego::io::parse_urdf(toy_urdf, "toy.urdf"); }
 
 const char* toy_curation = R"(<curation robot="toy" file="toy.urdf" base="base" rotation="0 0 0.25">
   <note>a &lt;note&gt; with &amp; escapes</note>

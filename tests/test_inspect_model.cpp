@@ -1,10 +1,9 @@
 #define BOOST_TEST_MODULE inspect_model
 #include <boost/test/unit_test.hpp>
 
-// examples/inspect_model --csv on every robot of ../shared/data against MuJoCo 2.2.2's own table
-// (reference/mujoco/<id>.csv): same header, same joints in the same order (the table's free row is
-// lego's floating base and not a joint; a table ball row is lego's first hinge <name>, followed by
-// <name>_1 and <name>_2), same bodies and types, axes and anchors to 1e-9, same limits (one
+// examples/inspect_model --csv on every robot of the shared data against MuJoCo 2.2.2's own table
+// (reference/mujoco/<id>.csv): same header, the same rows in the same order (a ball or free joint is
+// one row, as the file declares it), same bodies and types, axes and anchors to 1e-9, same limits (one
 // documented exception, see docs/formats.md). Also checks the usage and error exits.
 #include <cmath>
 #include <cstdio>
@@ -83,26 +82,21 @@ BOOST_AUTO_TEST_CASE(csv_matches_mujoco_tables_for_every_robot) {
       const auto ref = rows(ref_file);
       BOOST_TEST_REQUIRE(!mine.empty());
       BOOST_TEST(mine[0] == ref[0]);  // the header, exactly
-      std::size_t k = 1;
+      BOOST_TEST_REQUIRE(mine.size() == ref.size());
       for (std::size_t r = 1; r < ref.size(); ++r) {
         const auto& x = ref[r];
-        if (x[1] == "free") continue;
-        BOOST_TEST_REQUIRE(k < mine.size());
-        const auto& y = mine[k];
+        const auto& y = mine[r];
         BOOST_TEST_REQUIRE(y.size() == 12u);
-        BOOST_TEST_CONTEXT("joint " << x[0]) {
+        BOOST_TEST_CONTEXT("joint '" << x[0] << "' (row " << r << ")") {
           BOOST_TEST(y[0] == x[0]);
+          BOOST_TEST(y[1] == x[1]);
           BOOST_TEST(y[2] == x[2]);
-          BOOST_TEST(y[1] == (x[1] == "ball" ? std::string("hinge") : x[1]));
           for (int c = 3; c < 9; ++c) BOOST_TEST(std::abs(std::stod(y[c]) - std::stod(x[c])) < 1e-9);
           const bool documented = id == "jaxon" && x[0] == "RANGE_JOINT";
           // Unlimited joints print the range the file writes, as MuJoCo's tables do.
-          if (x[1] != "ball")
-            for (int c = documented ? 10 : 9; c < 12; ++c) BOOST_TEST(std::abs(std::stod(y[c]) - std::stod(x[c])) < 1e-9);
+          for (int c = documented ? 10 : 9; c < 12; ++c) BOOST_TEST(std::abs(std::stod(y[c]) - std::stod(x[c])) < 1e-9);
         }
-        k += x[1] == "ball" ? 3 : 1;
       }
-      BOOST_TEST(k == mine.size());
     }
   }
   BOOST_TEST(robots == 29);

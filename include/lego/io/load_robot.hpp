@@ -9,11 +9,12 @@ namespace lego::io {
 
 // Loads the robot at `path`, MJCF if its root element is <mujoco>, URDF if it is <robot>.
 // Throws ParseError (naming file, line and column) for anything else or any malformed input.
-inline Robot load_robot(const std::string& path) {
+template <class Scalar = double>
+RobotTpl<Scalar> load_robot(const std::string& path) {
   xml::Document doc = xml::load(path);
   const std::string_view root = doc.root().name();
-  if (root == "robot") return urdf::detail::read(doc);
-  if (root == "mujoco") return load_mjcf(path);  // re-read: includes resolve against the file's directory
+  if (root == "robot") return urdf::detail::read<Scalar>(doc);
+  if (root == "mujoco") return load_mjcf<Scalar>(path);  // re-read: includes resolve against the file's directory
   doc.root().fail("expected the root element <mujoco> (MJCF) or <robot> (URDF)");
 }
 

@@ -36,10 +36,6 @@ namespace detail {
 
 using xml::Attribute;
 using xml::Element;
-using Mat3 = Matrix3<double>;
-using Vec3 = Vector3<double>;
-
-inline Mat3 axis_angle(const Vec3& axis, double angle) { return Eigen::AngleAxisd(angle, axis).toRotationMatrix(); }
 
 // One default class: the attributes it gives <joint> (after inheritance), by name.
 struct DefaultClass {
@@ -47,11 +43,17 @@ struct DefaultClass {
   std::vector<std::pair<const Element*, const Attribute*>> joint;
 };
 
+// Reads numbers in double (as MuJoCo does) and builds the Robot in Scalar.
+template <class Scalar>
 class Reader {
+  using Mat3 = Matrix3<Scalar>;
+  using Vec3 = Vector3<Scalar>;
+  using Pose = SE3Tpl<Scalar>;
+
  public:
   explicit Reader(const std::string& path) : main_dir_(std::filesystem::path(path).parent_path()) {}
 
-  Robot read(const std::string& path, std::string_view text_or_empty, bool from_memory) {
+  RobotTpl<Scalar> read(const std::string& path, std::string_view text_or_empty, bool from_memory) {
     docs_.push_back(std::make_unique<xml::Document>(from_memory ? xml::parse(text_or_empty, path) : xml::load(path)));
     const Element& root = docs_.back()->root();
     if (root.name() != "mujoco") root.fail("expected the root element <mujoco> of an MJCF file");
@@ -67,7 +69,7 @@ class Reader {
       if (e.name() == "default") default_class(e, -1);
     });
     for_each_child(root, [&](const Element& e) {
-      if (e.name() == "worldbody") children(e, -1, SE3Tpl<double>::Identity(), 0, 0);
+      if (e.name() == "worldbody") children(e, -1, Pose::Identity(), 0, 0);
     });
     if (builder_.robot().bodies.empty()) root.fail("expected at least one <body> in <worldbody>");
     return builder_.finish();
@@ -201,14 +203,17 @@ class Reader {
 
   // ---- numbers and orientations ----
   double angle(double v) const { return compiler_.degree ? deg2rad(v) : v; }
-  Vec3 vec3(const Element& e, const Attribute& a) const {
-    Vec3 v;
-    e.numbers(a, v.data(), 3);
-    return v;
+  static Mat3 axis_angle(const Vec3& axis, double angle) {
+    return Eigen::AngleAxis<Scalar>(Scalar(angle), axis).toRotationMatrix();
+  }
+  static Vec3 vec3(const Element& e, const Attribute& a) {
+    double v[3];
+    e.numbers(a, v, 3);
+    return Vec3(Scalar(v[0]), Scalar(v[1]), Scalar(v[2]));
   }
   static Vec3 unit(const Element& e, const Attribute& a, const Vec3& v) {
-    const double n = v.norm();
-    if (!(n > ScalarTraits<double>::dummy_precision()) || !std::isfinite(n))
+    const Scalar n = v.norm();
+    if (!(n > ScalarTraits<Scalar>::dummy_precision()) || !std::isfinite(n))
       e.fail(a, "expected a non-zero vector (of representable length)");
     return v / n;
   }
@@ -229,12 +234,12 @@ class Reader {
       const double n = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
       if (!(n > ScalarTraits<double>::dummy_precision()) || !std::isfinite(n))
         e.fail(a, "expected a non-zero quaternion (of representable length)");
-      return rotation_from_wxyz(q[0], q[1], q[2], q[3]);
+      return rotation_from_wxyz(Scalar(q[0]), Scalar(q[1]), Scalar(q[2]), Scalar(q[3]));
     }
     if (a.name == "axisangle") {
       double v[4];
       e.numbers(a, v, 4);
-      return axis_angle(unit(e, a, Vec3(v[0], v[1], v[2])), angle(v[3]));
+      return axis_angle(unit(e, a, Vec3(Scalar(v[0]), Scalar(v[1]), Scalar(v[2]))), angle(v[3]));
     }
     if (a.name == "euler") {
       const Vec3 v = vec3(e, a);
@@ -251,8 +256,8 @@ class Reader {
     if (a.name == "xyaxes") {
       double v[6];
       e.numbers(a, v, 6);
-      const Vec3 x = unit(e, a, Vec3(v[0], v[1], v[2]));
-      Vec3 y(v[3], v[4], v[5]);
+      const Vec3 x = unit(e, a, Vec3(Scalar(v[0]), Scalar(v[1]), Scalar(v[2])));
+      Vec3 y = Vec3(Scalar(v[3]), Scalar(v[4]), Scalar(v[5]));
       y -= x * x.dot(y);
       y = unit(e, a, y);
       Mat3 R;
@@ -264,12 +269,12 @@ class Reader {
     // zaxis: the shortest rotation taking (0, 0, 1) to the given direction (MuJoCo's convention).
     const Vec3 z = unit(e, a, vec3(e, a));
     Vec3 axis = Vec3::UnitZ().cross(z);
-    const double s = axis.norm();
-    axis = s < ScalarTraits<double>::epsilon() ? Vec3(Vec3::UnitX()) : Vec3(axis / s);
-    return axis_angle(axis, std::atan2(s, z.z()));
+    const Scalar s = axis.norm();
+    axis = s < ScalarTraits<Scalar>::epsilon() ? Vec3(Vec3::UnitX()) : Vec3(axis / s);
+    return axis_angle(axis, double(std::atan2(s, z.z())));
   }
-  SE3Tpl<double> local_pose(const Element& e) const {
-    SE3Tpl<double> T;
+  Pose local_pose(const Element& e) const {
+    Pose T;
     if (const Attribute* a = e.attribute("pos")) T.p = vec3(e, *a);
     T.R = orientation(e);
     return T;
@@ -277,7 +282,7 @@ class Reader {
 
   // ---- the tree ----
   // Bodies and frames under e (a body, frame or worldbody) whose poses are given in `frame`.
-  void children(const Element& e, int parent_body, const SE3Tpl<double>& frame, int childclass, std::size_t depth) {
+  void children(const Element& e, int parent_body, const Pose& frame, int childclass, std::size_t depth) {
     if (depth > max_body_depth) e.fail("bodies nested deeper than " + std::to_string(max_body_depth) + " levels");
     for_each_child(e, [&](const Element& c) {
       if (c.name() == "body") {
@@ -292,26 +297,29 @@ class Reader {
     });
   }
 
-  void body(const Element& e, int parent_body, const SE3Tpl<double>& frame, int inherited_class, std::size_t depth) {
-    const SE3Tpl<double> pose = frame * local_pose(e);
+  void body(const Element& e, int parent_body, const Pose& frame, int inherited_class, std::size_t depth) {
+    const Pose pose = frame * local_pose(e);
     const int childclass = class_of(e, "childclass", inherited_class);
     const int b = builder_.add_body(std::string(e.value_or("name", "")), parent_body, pose, e.location().line);
     // MuJoCo numbers a body's joints before its children's, whatever the document order.
     for_each_child(e, [&](const Element& c) {
       if (c.name() == "joint") joint(c, b, pose, class_of(c, "class", childclass), parent_body);
-      else if (c.name() == "freejoint") free_joint(c, b, parent_body);
+      else if (c.name() == "freejoint") free_joint(c, b, parent_body, kNoRange, false);
     });
     children(e, b, pose, childclass, depth);
   }
 
-  void free_joint(const Element& e, int b, int parent_body) {
+  // A free joint: recorded with the range its attributes give (MuJoCo lists it), nothing in the Model.
+  void free_joint(const Element& e, int b, int parent_body, const double range[2], bool limited) {
     if (parent_body >= 0) e.fail("a free joint is only allowed in a body that is a child of <worldbody>");
     if (!builder_.robot().bodies[b].joints.empty()) e.fail("a free joint must be the only joint of its body");
-    Robot& r = builder_.robot();
+    RobotTpl<Scalar>& r = builder_.robot();
+    const std::string name(e.value_or("name", ""));
+    r.free_joints.push_back({b, name, limited, Scalar(range[0]), Scalar(range[1])});
     if (!r.floating_base) {
       r.floating_base = true;
       r.base_body = b;
-      r.free_joint = std::string(e.value_or("name", ""));
+      r.free_joint = name;
     }
     if (free_body_.size() <= std::size_t(b)) free_body_.resize(b + 1, 0);
     free_body_[b] = 1;
@@ -331,21 +339,15 @@ class Reader {
     return nullptr;
   }
 
-  void joint(const Element& e, int b, const SE3Tpl<double>& pose, int cls, int parent_body) {
+  void joint(const Element& e, int b, const Pose& pose, int cls, int parent_body) {
     const Element* owner = nullptr;
     const Attribute* type_attr = joint_attr(e, cls, "type", owner);
     const std::string_view type = type_attr ? type_attr->value : std::string_view("hinge");
-    if (type == "free") return free_joint(e, b, parent_body);
-    if (type != "hinge" && type != "slide" && type != "ball")
+    if (type != "free" && type != "hinge" && type != "slide" && type != "ball")
       owner->fail(*type_attr, "unknown joint type '" + std::string(type) + "' (expected hinge, slide, ball or free)");
     if (std::size_t(b) < free_body_.size() && free_body_[b]) e.fail("a body with a free joint cannot have other joints");
-    const bool hinge = type != "slide";
+    const bool hinge = type == "hinge" || type == "ball";
 
-    Vec3 pos = Vec3::Zero(), axis = Vec3::UnitZ();
-    if (const Attribute* a = joint_attr(e, cls, "pos", owner)) pos = vec3(*owner, *a);
-    if (const Attribute* a = joint_attr(e, cls, "axis", owner)) axis = unit(*owner, *a, vec3(*owner, *a));
-    double ref = 0;
-    if (const Attribute* a = joint_attr(e, cls, "ref", owner)) ref = owner->number(*a);
     double range[2] = {0, 0};
     const Attribute* range_attr = joint_attr(e, cls, "range", owner);
     if (range_attr) owner->numbers(*range_attr, range, 2);
@@ -356,6 +358,12 @@ class Reader {
       else if (a->value == "false") limited = false;
       else if (a->value != "auto") owner->fail(*a, "expected 'true', 'false' or 'auto'");
     }
+    if (type == "free") return free_joint(e, b, parent_body, range, limited);  // its range is as written
+    Vec3 pos = Vec3::Zero(), axis = Vec3::UnitZ();
+    if (const Attribute* a = joint_attr(e, cls, "pos", owner)) pos = vec3(*owner, *a);
+    if (const Attribute* a = joint_attr(e, cls, "axis", owner)) axis = unit(*owner, *a, vec3(*owner, *a));
+    double ref = 0;
+    if (const Attribute* a = joint_attr(e, cls, "ref", owner)) ref = owner->number(*a);
     if (hinge) {
       ref = angle(ref);
       range[0] = angle(range[0]);
@@ -363,18 +371,18 @@ class Reader {
     }
     if (limited && range[0] > range[1]) e.fail("expected range lower <= upper");
 
-    kinematics::Joint J;
+    kinematics::JointTpl<Scalar> J;
     J.name = std::string(e.value_or("name", ""));
     J.type = hinge ? kinematics::JointType::revolute : kinematics::JointType::prismatic;
     J.anchor = pose.act(pos);
-    J.reference = ref;
-    JointSource src{-1, e.file(), e.location().line, -1, range[0], range[1]};
+    J.reference = Scalar(ref);
+    JointSourceTpl<Scalar> src{-1, e.file(), e.location().line, -1, Scalar(range[0]), Scalar(range[1]), limited};
     if (type != "ball") {
       J.axis = pose.R * axis;
       J.limited = limited;
       if (limited) {
-        J.lower = range[0];
-        J.upper = range[1];
+        J.lower = Scalar(range[0]);
+        J.upper = Scalar(range[1]);
       }
       builder_.add_joint(b, std::move(J), std::move(src));
       return;
@@ -382,7 +390,7 @@ class Reader {
     // A ball joint becomes three unlimited hinges through its centre: the first about its own
     // axis (so it sits where MuJoCo's xaxis does), then two completing a right-handed frame.
     const Vec3 u = axis;
-    const Vec3 helper = std::abs(u.x()) < 0.9 ? Vec3(Vec3::UnitX()) : Vec3(Vec3::UnitY());
+    const Vec3 helper = std::abs(u.x()) < Scalar(0.9) ? Vec3(Vec3::UnitX()) : Vec3(Vec3::UnitY());
     const Vec3 v = u.cross(helper).normalized();
     const Vec3 w = u.cross(v);
     const Vec3 local[3] = {u, v, w};
@@ -392,7 +400,7 @@ class Reader {
       J.axis = pose.R * local[k];
       J.reference = 0;
       src.ball_component = k;
-      src.range_lower = src.range_upper = 0;  // a ball's range is a cone angle, not a hinge range
+      if (k > 0) src.range_lower = src.range_upper = 0, src.range_limited = false;  // the ball's range stays on its first hinge
       builder_.add_joint(b, J, src);
     }
   }
@@ -405,7 +413,8 @@ class Reader {
   std::vector<DefaultClass> classes_;
   std::unordered_map<std::string, int> class_index_;
   std::vector<char> free_body_;  // per body: carries a free joint
-  RobotBuilder builder_;
+  static constexpr double kNoRange[2] = {0, 0};
+  RobotBuilderTpl<Scalar> builder_;
 };
 
 }  // namespace detail
@@ -413,11 +422,15 @@ class Reader {
 }  // namespace mjcf
 
 // Loads the MJCF file at `path` (includes resolve against its directory). Throws ParseError.
-inline Robot load_mjcf(const std::string& path) { return mjcf::detail::Reader(path).read(path, {}, false); }
+template <class Scalar = double>
+RobotTpl<Scalar> load_mjcf(const std::string& path) {
+  return mjcf::detail::Reader<Scalar>(path).read(path, {}, false);
+}
 
 // Parses MJCF text held in memory; `path` names it in errors and anchors relative includes.
-inline Robot parse_mjcf(std::string_view text, const std::string& path) {
-  return mjcf::detail::Reader(path).read(path, text, true);
+template <class Scalar = double>
+RobotTpl<Scalar> parse_mjcf(std::string_view text, const std::string& path) {
+  return mjcf::detail::Reader<Scalar>(path).read(path, text, true);
 }
 
 }  // namespace lego::io

@@ -1,55 +1,96 @@
 #pragma once
 // What a loaded robot file is: the kinematics::Model plus the body tree it came from, so that
-// downstream code (curation by chain topology from the base to each hand) can walk it.
-// load_robot() (dispatch on the root element) lives in io/load_robot.hpp.
+// downstream code (curation by chain topology from the base to each hand) can walk it, and the joints
+// as the file declares them (a ball or free joint is one joint there, three hinges or none in the
+// Model). load_robot() (dispatch on the root element) lives in io/load_robot.hpp.
+//
+// Every type is templated on the Scalar of its Model (files are read in double and converted), so
+// nothing here is compiled until a program loads a robot.
 #include <cmath>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "lego/core/error.hpp"
+#include "lego/core/scalar.hpp"
 #include "lego/kinematics/model.hpp"
 #include "lego/lie/se3.hpp"
 
 namespace lego::io {
 
 // One rigid body (MJCF <body>, URDF <link>); the world body of MJCF is not listed.
-struct Body {
+template <class Scalar>
+struct BodyTpl {
   std::string name;
   int parent = -1;                 // parent body, -1 = the world / none (the root)
-  SE3Tpl<double> pose;             // world pose at the reference configuration
+  SE3Tpl<Scalar> pose;             // world pose at the reference configuration
   std::vector<int> joints;         // model joints this body carries, in order
   int carrier = -1;                // last model joint on the path from the base (-1 = fixed to the base)
   int frame = -1;                  // the model frame named as the body
   std::size_t line = 0;            // where it is declared
 };
 
+// An MJCF free joint: it moves its body in the file; the Model keeps that body fixed at its file pose.
+template <class Scalar>
+struct FreeJointTpl {
+  int body = -1;
+  std::string name;                // may be empty
+  bool limited = false;            // the range the file writes (MuJoCo lists it; it binds nothing)
+  Scalar lower = 0, upper = 0;
+};
+
 // A URDF <mimic>: q[joint] = multiplier * q[leader] + offset (recorded, not enforced by the Model).
-struct Mimic {
+template <class Scalar>
+struct MimicTpl {
   int joint = -1, leader = -1;
-  double multiplier = 1, offset = 0;
+  Scalar multiplier = 1, offset = 0;
 };
 
 // Where a model joint came from.
-struct JointSource {
+template <class Scalar>
+struct JointSourceTpl {
   int body = -1;                   // the body it moves
   std::string file;                // the file that declares it (MJCF includes may differ from Robot::file)
   std::size_t line = 0;
   int ball_component = -1;         // MJCF ball joint expanded into three hinges: 0, 1, 2; else -1
   // The range the file writes (after unit conversion), whether or not it binds; 0 0 when none.
   // The Model keeps ±inf on unlimited joints; this is for reports (inspect_model) and curation.
-  double range_lower = 0, range_upper = 0;
+  // For a ball joint's first component: the ball's own range (0 and its cone angle) and limit flag.
+  Scalar range_lower = 0, range_upper = 0;
+  bool range_limited = false;
 };
 
-struct Robot {
+// A joint as the file declares it, for listings that follow MuJoCo's joint table.
+enum class DeclaredJointType { hinge, slide, ball, free };
+
+template <class Scalar>
+struct DeclaredJointTpl {
+  std::string name;
+  DeclaredJointType type = DeclaredJointType::hinge;
+  int body = -1;
+  int model_joint = -1;                      // the Model joint (a ball's first hinge), -1 for free
+  Vector3<Scalar> axis = Vector3<Scalar>::UnitZ();   // world axis at the reference
+  Vector3<Scalar> anchor = Vector3<Scalar>::Zero();  // world anchor at the reference
+  bool limited = false;
+  Scalar lower = 0, upper = 0;               // the range the file writes (0 0 when none)
+};
+
+constexpr const char* declared_type_name(DeclaredJointType t) {
+  return t == DeclaredJointType::hinge ? "hinge" : t == DeclaredJointType::slide ? "slide"
+       : t == DeclaredJointType::ball ? "ball" : "free";
+}
+
+template <class Scalar>
+struct RobotTpl {
   std::string name, file;
-  kinematics::Model model;         // one frame per body, named as the body
-  std::vector<Body> bodies;
-  std::vector<JointSource> sources;  // one per model joint
-  std::vector<Mimic> mimics;
+  kinematics::ModelTpl<Scalar> model;  // one frame per body, named as the body
+  std::vector<BodyTpl<Scalar>> bodies;
+  std::vector<JointSourceTpl<Scalar>> sources;  // one per model joint
+  std::vector<MimicTpl<Scalar>> mimics;
+  std::vector<FreeJointTpl<Scalar>> free_joints;  // in body order
   // An MJCF free joint was found: the model is fixed-base at that body (pose as in the file).
   bool floating_base = false;
-  int base_body = 0;               // the free joint's body, else the first (root) body
+  int base_body = 0;               // the first free joint's body, else the first (root) body
   std::string free_joint;          // its name (may be empty)
 
   // Index of the body called `name`, or -1.
@@ -58,19 +99,71 @@ struct Robot {
       if (bodies[i].name == body_name) return int(i);
     return -1;
   }
+
+  // Every joint in the order MuJoCo numbers them (body by body, a body's joints in file order): a
+  // ball joint is one entry (its first hinge's axis, which is the ball's axis), a free joint one entry
+  // with MuJoCo's axis (the body's z) and anchor (the body's origin).
+  std::vector<DeclaredJointTpl<Scalar>> declared_joints() const {
+    std::vector<DeclaredJointTpl<Scalar>> out;
+    std::size_t next_free = 0;
+    for (std::size_t b = 0; b < bodies.size(); ++b) {
+      const BodyTpl<Scalar>& B = bodies[b];
+      if (next_free < free_joints.size() && free_joints[next_free].body == int(b)) {
+        const FreeJointTpl<Scalar>& F = free_joints[next_free++];
+        DeclaredJointTpl<Scalar> d;
+        d.name = F.name;
+        d.type = DeclaredJointType::free;
+        d.body = int(b);
+        d.axis = B.pose.R.col(2);
+        d.anchor = B.pose.p;
+        d.limited = F.limited;
+        d.lower = F.lower;
+        d.upper = F.upper;
+        out.push_back(std::move(d));
+      }
+      for (const int j : B.joints) {
+        const kinematics::JointTpl<Scalar>& J = model.joint(j);
+        const JointSourceTpl<Scalar>& src = sources[std::size_t(j)];
+        if (src.ball_component > 0) continue;  // the ball's second and third hinges
+        DeclaredJointTpl<Scalar> d;
+        d.name = J.name;
+        d.type = src.ball_component == 0 ? DeclaredJointType::ball
+               : J.type == kinematics::JointType::revolute ? DeclaredJointType::hinge : DeclaredJointType::slide;
+        d.body = int(b);
+        d.model_joint = j;
+        d.axis = J.axis;
+        d.anchor = J.anchor;
+        // A limited hinge or slide reports its Model limits; the others the range the file writes.
+        const bool ball = src.ball_component == 0, model_limits = !ball && J.limited;
+        d.limited = ball ? src.range_limited : J.limited;
+        d.lower = model_limits ? J.lower : src.range_lower;
+        d.upper = model_limits ? J.upper : src.range_upper;
+        out.push_back(std::move(d));
+      }
+    }
+    return out;
+  }
 };
+
+using Body = BodyTpl<double>;
+using FreeJoint = FreeJointTpl<double>;
+using Mimic = MimicTpl<double>;
+using JointSource = JointSourceTpl<double>;
+using DeclaredJoint = DeclaredJointTpl<double>;
+using Robot = RobotTpl<double>;
 
 // Accumulates bodies and joints in tree order (a body before its joints, its joints before its
 // children) and freezes them into a Robot.
-class RobotBuilder {
+template <class Scalar>
+class RobotBuilderTpl {
  public:
   // Adds a body under `parent` (-1 = world) with world pose `pose`; returns its index.
-  int add_body(std::string name, int parent, const SE3Tpl<double>& pose, std::size_t line) {
-    Body b;
+  int add_body(std::string name, int parent, const SE3Tpl<Scalar>& pose, std::size_t line) {
+    BodyTpl<Scalar> b;
     b.name = std::move(name);
     b.parent = parent;
     b.pose = pose;
-    b.carrier = parent >= 0 ? robot_.bodies[parent].carrier : -1;
+    b.carrier = parent >= 0 ? robot_.bodies[std::size_t(parent)].carrier : -1;
     b.line = line;
     robot_.bodies.push_back(std::move(b));
     return int(robot_.bodies.size()) - 1;
@@ -78,8 +171,8 @@ class RobotBuilder {
 
   // Adds a joint moving `body` (given in world coordinates at the reference configuration);
   // it follows the body's earlier joints. Returns its model index.
-  int add_joint(int body, kinematics::Joint joint, JointSource source) {
-    Body& b = robot_.bodies[body];
+  int add_joint(int body, kinematics::JointTpl<Scalar> joint, JointSourceTpl<Scalar> source) {
+    BodyTpl<Scalar>& b = robot_.bodies[std::size_t(body)];
     joint.parent = b.carrier;
     joints_.push_back(std::move(joint));
     const int index = int(joints_.size()) - 1;
@@ -90,33 +183,33 @@ class RobotBuilder {
     return index;
   }
 
-  Robot& robot() { return robot_; }
-  const std::vector<kinematics::Joint>& joints() const { return joints_; }
+  RobotTpl<Scalar>& robot() { return robot_; }
+  const std::vector<kinematics::JointTpl<Scalar>>& joints() const { return joints_; }
 
   // Builds the Model (one frame per body); InvalidArgument from the Model becomes a ParseError
   // at the offending joint's line.
-  Robot finish() {
-    std::vector<kinematics::Frame> frames;
+  RobotTpl<Scalar> finish() {
+    std::vector<kinematics::FrameTpl<Scalar>> frames;
     frames.reserve(robot_.bodies.size());
     for (std::size_t i = 0; i < robot_.bodies.size(); ++i) {
-      Body& b = robot_.bodies[i];
+      BodyTpl<Scalar>& b = robot_.bodies[i];
       b.frame = int(i);
       frames.push_back({b.name, b.carrier, b.pose});
     }
     // Finite inputs can still compose to an overflow (positions near 1e308): say where.
-    for (const Body& b : robot_.bodies)
+    for (const BodyTpl<Scalar>& b : robot_.bodies)
       if (!b.pose.R.allFinite() || !b.pose.p.allFinite())
         throw ParseError(robot_.file, b.line, 0, "body '" + b.name + "': its world pose is not finite (numbers too large)");
     for (std::size_t j = 0; j < joints_.size(); ++j) {
-      const kinematics::Joint& J = joints_[j];
-      const JointSource& src = robot_.sources[j];
+      const kinematics::JointTpl<Scalar>& J = joints_[j];
+      const JointSourceTpl<Scalar>& src = robot_.sources[j];
       if (!J.axis.allFinite() || !J.anchor.allFinite() || !std::isfinite(J.reference))
         throw ParseError(src.file, src.line, 0, "joint '" + J.name + "': its world axis or anchor is not finite (numbers too large)");
       if (J.limited && !(J.lower <= J.upper))
         throw ParseError(src.file, src.line, 0, "joint '" + J.name + "': expected lower limit <= upper limit");
     }
     try {
-      robot_.model = kinematics::Model(std::move(joints_), std::move(frames));
+      robot_.model = kinematics::ModelTpl<Scalar>(std::move(joints_), std::move(frames));
     } catch (const InvalidArgument& e) {
       throw ParseError(robot_.file, 1, 0, e.what());  // not reachable after the checks above; never silent
     }
@@ -124,8 +217,10 @@ class RobotBuilder {
   }
 
  private:
-  Robot robot_;
-  std::vector<kinematics::Joint> joints_;
+  RobotTpl<Scalar> robot_;
+  std::vector<kinematics::JointTpl<Scalar>> joints_;
 };
+
+using RobotBuilder = RobotBuilderTpl<double>;
 
 }  // namespace lego::io

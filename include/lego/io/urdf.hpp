@@ -19,16 +19,16 @@ namespace urdf::detail {
 
 using xml::Attribute;
 using xml::Element;
-using Vec3 = Vector3<double>;
 
+template <class Scalar>
 struct JointRecord {
   const Element* element;
   std::string name, type;
   int parent = -1, child = -1;  // link indices
-  SE3Tpl<double> origin;        // child link frame in the parent link frame
-  Vec3 axis = Vec3::UnitX();
+  SE3Tpl<Scalar> origin;        // child link frame in the parent link frame
+  Vector3<Scalar> axis = Vector3<Scalar>::UnitX();
   bool limited = false;
-  double lower = 0, upper = 0;
+  Scalar lower = 0, upper = 0;
   const Element* mimic = nullptr;
 };
 
@@ -38,32 +38,41 @@ inline const Attribute& required(const Element& e, const char* name) {
   return *a;
 }
 
+// The three numbers of attribute a of e, in Scalar.
+template <class Scalar>
+Vector3<Scalar> vector3(const Element& e, const Attribute& a) {
+  double v[3];
+  e.numbers(a, v, 3);
+  return Vector3<Scalar>(Scalar(v[0]), Scalar(v[1]), Scalar(v[2]));
+}
+
 // <origin xyz rpy> as a transform (identity when absent).
-inline SE3Tpl<double> origin(const Element* o) {
-  SE3Tpl<double> T;
+template <class Scalar>
+SE3Tpl<Scalar> origin(const Element* o) {
+  using Angle = Eigen::AngleAxis<Scalar>;
+  using V = Vector3<Scalar>;
+  SE3Tpl<Scalar> T;
   if (!o) return T;
-  if (const Attribute* a = o->attribute("xyz")) o->numbers(*a, T.p.data(), 3);
+  if (const Attribute* a = o->attribute("xyz")) T.p = vector3<Scalar>(*o, *a);
   if (const Attribute* a = o->attribute("rpy")) {
-    double r[3];
-    o->numbers(*a, r, 3);
-    T.R = (Eigen::AngleAxisd(r[2], Vec3::UnitZ()) * Eigen::AngleAxisd(r[1], Vec3::UnitY()) *
-           Eigen::AngleAxisd(r[0], Vec3::UnitX()))
-              .toRotationMatrix();
+    const V r = vector3<Scalar>(*o, *a);
+    T.R = (Angle(r[2], V::UnitZ()) * Angle(r[1], V::UnitY()) * Angle(r[0], V::UnitX())).toRotationMatrix();
   }
   return T;
 }
 
-inline Robot read(const xml::Document& doc) {
+template <class Scalar>
+RobotTpl<Scalar> read(const xml::Document& doc) {
   const Element& root = doc.root();
   if (root.name() != "robot") root.fail("expected the root element <robot> of a URDF file");
-  RobotBuilder builder;
-  Robot& robot = builder.robot();
+  RobotBuilderTpl<Scalar> builder;
+  RobotTpl<Scalar>& robot = builder.robot();
   robot.name = std::string(root.value_or("name", ""));
   robot.file = doc.file();
 
   std::vector<const Element*> links;
   std::unordered_map<std::string_view, int> link_index;
-  std::vector<JointRecord> joints;
+  std::vector<JointRecord<Scalar>> joints;
   std::unordered_map<std::string_view, int> joint_index;
   for (const Element& e : xml::children(root)) {
     if (e.name() == "link") {
@@ -72,7 +81,7 @@ inline Robot read(const xml::Document& doc) {
         e.fail(name, "duplicate link '" + std::string(name.value) + "'");
       links.push_back(&e);
     } else if (e.name() == "joint") {
-      JointRecord J;
+      JointRecord<Scalar> J;
       J.element = &e;
       const Attribute& name = required(e, "name");
       J.name = std::string(name.value);
@@ -87,7 +96,7 @@ inline Robot read(const xml::Document& doc) {
   // Resolve each joint's links, type, origin, axis and limits.
   std::vector<int> parent_joint(links.size(), -1);
   for (std::size_t j = 0; j < joints.size(); ++j) {
-    JointRecord& J = joints[j];
+    JointRecord<Scalar>& J = joints[j];
     const Element& e = *J.element;
     const Attribute* type = e.attribute("type");
     if (J.type != "revolute" && J.type != "continuous" && J.type != "prismatic" && J.type != "fixed") {
@@ -110,13 +119,13 @@ inline Robot read(const xml::Document& doc) {
       e.fail("link '" + std::string(links[J.child]->value_or("name", "")) + "' is the child of both joint '" +
              joints[parent_joint[J.child]].name + "' and joint '" + J.name + "'");
     parent_joint[J.child] = int(j);
-    J.origin = origin(e.child("origin"));
+    J.origin = origin<Scalar>(e.child("origin"));
     // Fixed joints ignore their axis (exporters write "0 0 0" there).
     if (const Element* a = J.type == "fixed" ? nullptr : e.child("axis")) {
       if (const Attribute* xyz = a->attribute("xyz")) {
-        a->numbers(*xyz, J.axis.data(), 3);
-        const double n = J.axis.norm();
-        if (!(n > ScalarTraits<double>::dummy_precision()) || !std::isfinite(n))
+        J.axis = vector3<Scalar>(*a, *xyz);
+        const Scalar n = J.axis.norm();
+        if (!(n > ScalarTraits<Scalar>::dummy_precision()) || !std::isfinite(n))
           a->fail(*xyz, "expected a non-zero axis (of representable length)");
         J.axis /= n;
       }
@@ -124,14 +133,14 @@ inline Robot read(const xml::Document& doc) {
     if (J.type == "continuous") {
       // No limits; a <limit> there only gives the range recorded in JointSource.
       if (const Element* limit = e.child("limit")) {
-        J.lower = limit->number_or("lower", 0);
-        J.upper = limit->number_or("upper", 0);
+        J.lower = Scalar(limit->number_or("lower", 0));
+        J.upper = Scalar(limit->number_or("upper", 0));
       }
     } else if (J.type == "revolute" || J.type == "prismatic") {
       const Element* limit = e.child("limit");
       if (!limit) e.fail("joint '" + J.name + "' of type " + J.type + ": expected a <limit> element");
-      J.lower = limit->number_or("lower", 0);
-      J.upper = limit->number_or("upper", 0);
+      J.lower = Scalar(limit->number_or("lower", 0));
+      J.upper = Scalar(limit->number_or("upper", 0));
       if (J.lower > J.upper) limit->fail("joint '" + J.name + "': expected lower <= upper");
       // lower = upper = 0 means "no limits" to exporters (SolidWorks) and to MuJoCo's importer.
       J.limited = !(J.lower == 0 && J.upper == 0);
@@ -165,18 +174,18 @@ inline Robot read(const xml::Document& doc) {
     const Item it = stack.back();
     stack.pop_back();
     const Element& link = *links[it.link];
-    SE3Tpl<double> pose;
+    SE3Tpl<Scalar> pose;
     int parent_body = -1;
     if (it.joint >= 0) {
-      const JointRecord& J = joints[it.joint];
+      const JointRecord<Scalar>& J = joints[it.joint];
       parent_body = link_body[J.parent];
       pose = robot.bodies[parent_body].pose * J.origin;
     }
     const int b = builder.add_body(std::string(link.value_or("name", "")), parent_body, pose, link.location().line);
     link_body[it.link] = b;
     if (it.joint >= 0 && joints[it.joint].type != "fixed") {
-      const JointRecord& J = joints[it.joint];
-      kinematics::Joint K;
+      const JointRecord<Scalar>& J = joints[it.joint];
+      kinematics::JointTpl<Scalar> K;
       K.name = J.name;
       K.type = J.type == "prismatic" ? kinematics::JointType::prismatic : kinematics::JointType::revolute;
       K.axis = pose.R * J.axis;
@@ -186,7 +195,8 @@ inline Robot read(const xml::Document& doc) {
         K.lower = J.lower;
         K.upper = J.upper;
       }
-      model_joint[it.joint] = builder.add_joint(b, std::move(K), {-1, doc.file(), J.element->location().line, -1, J.lower, J.upper});
+      model_joint[it.joint] =
+          builder.add_joint(b, std::move(K), {-1, doc.file(), J.element->location().line, -1, J.lower, J.upper, J.limited});
     }
     // Push in reverse so children are visited in file order.
     const auto& kids = child_joints[it.link];
@@ -198,15 +208,15 @@ inline Robot read(const xml::Document& doc) {
                      "' is not reachable from the root link: the joints form a cycle");
 
   for (std::size_t j = 0; j < joints.size(); ++j) {
-    const JointRecord& J = joints[j];
+    const JointRecord<Scalar>& J = joints[j];
     if (!J.mimic) continue;
     const Attribute& leader = required(*J.mimic, "joint");
     const auto it = joint_index.find(leader.value);
     if (it == joint_index.end() || model_joint[it->second] < 0)
       J.mimic->fail(leader, "mimic joint '" + std::string(leader.value) + "' is not a moving joint of this robot");
     if (model_joint[j] < 0) continue;  // a fixed joint mimicking another moves nothing
-    robot.mimics.push_back({model_joint[j], model_joint[it->second], J.mimic->number_or("multiplier", 1),
-                            J.mimic->number_or("offset", 0)});
+    robot.mimics.push_back({model_joint[j], model_joint[it->second], Scalar(J.mimic->number_or("multiplier", 1)),
+                            Scalar(J.mimic->number_or("offset", 0))});
   }
   return builder.finish();
 }
@@ -214,11 +224,15 @@ inline Robot read(const xml::Document& doc) {
 }  // namespace urdf::detail
 
 // Loads the URDF file at `path`. Throws ParseError.
-inline Robot load_urdf(const std::string& path) { return urdf::detail::read(xml::load(path)); }
+template <class Scalar = double>
+RobotTpl<Scalar> load_urdf(const std::string& path) {
+  return urdf::detail::read<Scalar>(xml::load(path));
+}
 
 // Parses URDF text held in memory; `file` names it in errors.
-inline Robot parse_urdf(std::string_view text, const std::string& file = "<memory>") {
-  return urdf::detail::read(xml::parse(text, file));
+template <class Scalar = double>
+RobotTpl<Scalar> parse_urdf(std::string_view text, const std::string& file = "<memory>") {
+  return urdf::detail::read<Scalar>(xml::parse(text, file));
 }
 
 }  // namespace lego::io

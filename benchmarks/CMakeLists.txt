@@ -37,7 +37,7 @@ if(orocos_kdl_FOUND)
   target_include_directories(bench_kinematics PRIVATE ${orocos_kdl_INCLUDE_DIRS})
 endif()
 
-# bench_io: lego's MJCF/URDF/BVH readers on ../shared/data, and mj_loadXML on the same MuJoCo copies.
+# bench_io: lego's MJCF/URDF/BVH readers on the shared data, and mj_loadXML on the same MuJoCo copies.
 if(TARGET mujoco::mujoco)
   lego_add_benchmark(bench_io LIBS mujoco::mujoco DEFINES LEGO_HAVE_MUJOCO=1)
 else()

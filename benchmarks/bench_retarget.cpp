@@ -35,7 +35,7 @@ int total_frames() {
   return n;
 }
 
-// The 120-D screw vectors of the curated robots (data/curation × ../shared/data/robots), by id.
+// The 120-D screw vectors of the curated robots (data/curation × the shared robots), by id.
 const std::vector<std::pair<std::string, Eigen::VectorXd>>& curated() {
   static const std::vector<std::pair<std::string, Eigen::VectorXd>> designs = [] {
     std::vector<std::pair<std::string, Eigen::VectorXd>> v;

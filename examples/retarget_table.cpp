@@ -1,6 +1,6 @@
 // retarget_table [--write FILE.md] [--fps F] [--ik-sweep | --human]
-// Scores every curated robot (data/curation/<id>.xml on ../shared/data/robots/<id>/) as the design
-// decoded from its 120-D row of data/robots_screw.csv (checked equal to encode(robot)) on the CMU motions of ../shared/data/motions (141_16 wave, 18_15 dance,
+// Scores every curated robot (data/curation/<id>.xml on the shared data's robots/<id>/) as the design
+// decoded from its 120-D row of data/robots_screw.csv (checked equal to encode(robot)) on the CMU motions of the shared data's motions/ (141_16 wave, 18_15 dance,
 // 79_02 swimming): PA-MPJPE per motion, their sum, N_tot, J = Σ PA-MPJPE + 3.5·N_tot, MPJPE in metres
 // (the decoded model scaled back by the robot's shoulder-to-base distance) and the IK status counts.
 // Prints a Markdown table; --write replaces the text between the "retarget_table" markers of FILE.md.
@@ -25,7 +25,7 @@
 #include "lego/design/screw_features.hpp"
 #include "lego/core/number.hpp"
 #include "lego/metrics/mpjpe.hpp"
-#include "lego/pipeline/csv_table.hpp"
+#include "lego/io/csv.hpp"
 #include "lego/pipeline/objective.hpp"
 
 namespace {
@@ -126,7 +126,7 @@ int main(int argc, char** argv) {
       return 0;
     }
 
-    const pipeline::CsvTable dataset = pipeline::load_csv_table(std::string(LEGO_SOURCE_DIR) + "/data/robots_screw.csv");
+    const io::CsvTable dataset = io::load_csv_table(std::string(LEGO_SOURCE_DIR) + "/data/robots_screw.csv");
     double worst_row_difference = 0;
 
     std::ostringstream t;

@@ -21,7 +21,8 @@
 #include "cli.hpp"
 #include "lego/core/error.hpp"
 #include "lego/nn/autoencoder.hpp"
-#include "lego/pipeline/csv_table.hpp"
+#include "lego/io/csv.hpp"
+#include "lego/pipeline/protocol.hpp"
 
 namespace {
 
@@ -74,10 +75,10 @@ Options parse_arguments(int argc, char** argv) {
   return o;
 }
 
-// Reads the feature CSV (pipeline::load_csv_table); throws ParseError naming the file unless it has
+// Reads the feature CSV (io::load_csv_table); throws ParseError naming the file unless it has
 // at least one row of 120 (screw) or 105 (DH) numbers after the id.
 Table read_features(const std::string& path) {
-  const pipeline::CsvTable csv = pipeline::load_csv_table(path);
+  const io::CsvTable csv = io::load_csv_table(path);
   const Eigen::Index width = csv.values.cols();
   if (width != 120 && width != 105)
     throw ParseError(path, 1, 1,
@@ -100,7 +101,7 @@ std::pair<double, double> condition_stats(const Decoder& dec, const Eigen::Matri
 
 template <int In, int Latent>
 int run(const Options& o, const Table& t) {
-  using AE = nn::PaperAutoencoder<In, Latent>;
+  using AE = pipeline::PaperAutoencoder<In, Latent>;
   const Eigen::Matrix<double, In, Eigen::Dynamic> X = t.x;
   const Eigen::Index N = X.cols();
   auto ae = std::make_unique<AE>();

@@ -32,6 +32,10 @@ target_compile_definitions(test_nn_torch PRIVATE LEGO_TORCH_PYTHON="${LEGO_TORCH
 lego_find_python(LEGO_SCIPY_PYTHON numpy scipy.spatial scipy.linalg)
 lego_add_test(test_metrics)
 lego_add_test(test_metrics_scipy ARGS -- ${LEGO_SCIPY_PYTHON})
+# stats/, geometry/, plot/: numpy / scipy values, an independent convex hull, matplotlib's colours.
+lego_add_test(test_stats)
+lego_add_test(test_geometry)
+lego_add_test(test_plot)
 # opt/: VOO on standard functions against random search; minimize() evaluates batches on std::threads.
 find_package(Threads REQUIRED)
 lego_add_test(test_voo LIBS Threads::Threads)
@@ -61,7 +65,7 @@ endif()
 # design/: screw and DH features, decoding, mirroring (round trips on synthetic and curated robots).
 lego_add_test(test_design)
 if(LEGO_BUILD_EXAMPLES)
-  # The committed data/robots_*.csv, docs/robots.md and docs/robots/*.svg regenerate exactly from ../shared.
+  # The committed data/robots_*.csv, docs/robots.md and docs/robots/*.svg regenerate exactly from the shared data.
   add_test(NAME design_dataset_is_current
     COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:curate_dataset> -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
             -DSHARED_DIR=${LEGO_SHARED_DATA_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/design_dataset
@@ -74,6 +78,7 @@ set(_lego_pipeline_tests test_experiments)
 if(LEGO_BUILD_EXAMPLES)
   list(APPEND _lego_pipeline_tests test_reproduce_paper)  # runs <build>/examples/reproduce_paper
 endif()
+list(APPEND _lego_pipeline_tests test_report)  # report/: MJCF of designs (MuJoCo when present), figures, viewer, Table I
 foreach(t IN LISTS _lego_pipeline_tests)
   lego_add_test(${t} LIBS Threads::Threads $<TARGET_NAME_IF_EXISTS:mujoco::mujoco>)
   target_compile_definitions(${t} PRIVATE $<$<TARGET_EXISTS:mujoco::mujoco>:LEGO_HAVE_MUJOCO=1>)
@@ -87,5 +92,5 @@ if(LEGO_BUILD_EXAMPLES)
             -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/latent_report -P ${CMAKE_CURRENT_SOURCE_DIR}/check_latent_report.cmake)
 endif()
 add_subdirectory(consumer)
-add_test(NAME umbrella_header_is_complete
+add_test(NAME floors_and_umbrellas
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_umbrella.cmake)

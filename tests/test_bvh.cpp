@@ -63,7 +63,7 @@ lego::ParseError error_of(const std::string& text, const std::string& file = "in
 
 boost::test_tools::assertion_result have_shared(boost::unit_test::test_unit_id) {
   boost::test_tools::assertion_result r(fs::exists(kShared + "/motions/141_16.bvh"));
-  r.message() << "skipped: " << kShared << "/motions (../shared) is not available";
+  r.message() << "skipped: " << kShared << "/motions (the shared data) is not available";
   return r;
 }
 
@@ -376,7 +376,7 @@ BOOST_AUTO_TEST_CASE(missing_file_is_a_parse_error) {
   BOOST_CHECK_THROW(lego::io::load_bvh("/nonexistent/motion.bvh"), lego::ParseError);
 }
 
-// ---- The three CMU motions of ../shared -------------------------------------------------------
+// ---- The three CMU motions of the shared data -------------------------------------------------------
 
 namespace {
 struct RealMotion {

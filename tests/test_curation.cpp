@@ -1,6 +1,6 @@
 // Curation files (design/curation.hpp), the A-pose rule (design/apose.hpp) and the automatic curator
 // (design/auto_curate.hpp): format round trip and errors on a small in-memory robot, then every
-// committed data/curation/<id>.xml against its robot in ../shared (skipped when absent).
+// committed data/curation/<id>.xml against its robot in the shared data (skipped when absent).
 #define BOOST_TEST_MODULE curation
 #include <boost/test/unit_test.hpp>
 
@@ -189,7 +189,7 @@ std::map<std::string, int> reported_agreement() {
 
 BOOST_AUTO_TEST_CASE(every_committed_robot_is_curated_and_in_its_apose) {
   if (!fs::exists(shared_robots)) {
-    BOOST_TEST_MESSAGE("../shared/data/robots absent: skipped");
+    BOOST_TEST_MESSAGE("shared robots folder absent: skipped");
     return;
   }
   const std::map<std::string, Bounds> bounds = documented_bounds();

@@ -271,7 +271,7 @@ int expected_n_tot(const CuratedRobot& robot) {
   return n;
 }
 
-// The curated robots of the repository (empty when ../shared or the curation files are missing).
+// The curated robots of the repository (empty when the shared data or the curation files are missing).
 std::vector<CuratedRobot> curated_robots() {
   std::vector<CuratedRobot> out;
   const fs::path robots = fs::path(LEGO_SHARED_DATA_DIR) / "robots", curation = fs::path(LEGO_SOURCE_DIR) / "data" / "curation";
@@ -640,7 +640,7 @@ BOOST_AUTO_TEST_SUITE(robots)
 
 BOOST_AUTO_TEST_CASE(round_trip_of_every_curated_robot) {
   if (real_robots().empty()) {
-    BOOST_TEST_MESSAGE("skipped: no ../shared/data/robots or no data/curation/*.xml");
+    BOOST_TEST_MESSAGE("skipped: no shared robots folder or no data/curation/*.xml");
     return;
   }
   for (const CuratedRobot& r : real_robots()) {

@@ -1,7 +1,7 @@
 #define BOOST_TEST_MODULE mujoco_models
 #include <boost/test/unit_test.hpp>
 
-// lego's MJCF/URDF readers against MuJoCo on the 29 robots of ../shared/data:
+// lego's MJCF/URDF readers against MuJoCo on the 29 robots of the shared data:
 //  1. the stored MuJoCo 2.2.2 tables (reference/mujoco/<id>.csv, xaxis/xanchor at qpos0);
 //  2. (with MuJoCo) live: mj_loadXML on a MuJoCo-2.2.2-compatible copy (tests/mujoco_copy.hpp),
 //     mj_kinematics at qpos0 and at 5 random configurations within limits, every joint's xaxis /

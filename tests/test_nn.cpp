@@ -29,6 +29,11 @@ template struct lego::nn::LatentAugmentationTpl<float>;
 namespace {
 
 // The paper's sizes: screw (120) and DH (105) inputs, latent 2 and 3.
+// The sizes lego trains in practice (the LEGO paper's, App. D): 120 or 105 inputs, hidden 64 and 32,
+// latent 2 or 3.
+template <int In, int Latent> using PaperAutoencoder = AutoencoderTpl<double, In, 64, 32, Latent>;
+template <class Scalar, int Latent, int In = 120> using EncoderTpl = MlpTpl<Scalar, In, 64, 32, Latent>;
+template <class Scalar, int Latent, int Out = 120> using DecoderTpl = MlpTpl<Scalar, Latent, 32, 64, Out>;
 using PaperSizes = boost::mpl::list<PaperAutoencoder<120, 2>, PaperAutoencoder<120, 3>, PaperAutoencoder<105, 2>,
                                     PaperAutoencoder<105, 3>>;
 

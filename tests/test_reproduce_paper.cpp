@@ -3,7 +3,7 @@
 // file exists and parses — table1.csv's columns and rows, the SVGs with lego's XML reader, the
 // MJCFs with lego's MJCF reader and with MuJoCo when present, the HTML viewers' structure — and
 // `--export-motions` regenerates the committed data/motions/*_joi.csv byte for byte (when the BVH
-// files of ../shared are there).
+// files of the shared data are there).
 #include <boost/test/unit_test.hpp>
 
 #include <cstdlib>
@@ -96,7 +96,7 @@ BOOST_AUTO_TEST_CASE(quick_run_writes_every_output) {
     const std::string html = slurp(out / (std::string("best_") + mo + ".html"));
     BOOST_TEST(html.rfind("<!DOCTYPE html>", 0) == 0);
     BOOST_TEST(html.find("</html>") != std::string::npos);
-    BOOST_TEST(html.find("const P=[") != std::string::npos);
+    BOOST_TEST(html.find("const FPS=") != std::string::npos);
   }
   fs::remove_all(out);
 }

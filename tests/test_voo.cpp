@@ -142,7 +142,8 @@ void check_invariants(const VooResult& r, const Box& box, const VooOptions& o) {
 
 BOOST_AUTO_TEST_CASE(voo_beats_random_search_on_the_same_budget) {
   constexpr int kSeeds = 200;
-  const VooOptions paper;  // 16 + 30 = 46 evaluations, as in the paper
+  VooOptions paper;  // 16 + 30 = 46 evaluations and the acceptance rule as the paper writes it
+  paper.acceptance = VooAcceptance::paper_radius;
   const int budget = paper.n_init + paper.iterations;
   std::cout << "mean ± std of the best of " << budget << " evaluations over " << kSeeds << " seeds\n"
             << std::left << std::setw(14) << "problem" << std::setw(22) << "VOO paper radius" << std::setw(22)
@@ -188,6 +189,7 @@ BOOST_AUTO_TEST_CASE(longer_budgets) {
     for (int seed = 0; seed < kSeeds; ++seed) {
       VooOptions o;
       o.iterations = iterations;
+      o.acceptance = VooAcceptance::paper_radius;
       VooOptions e = o;
       e.acceptance = VooAcceptance::exact_voronoi;
       Rng r1(seed), r2(seed), r3(seed + 1000);
@@ -375,6 +377,7 @@ BOOST_AUTO_TEST_CASE(inner_loop_respects_its_bound) {
   const Box box = Box::cube(2, -0.05, 0.05);
   for (int max_tries : {500, 37}) {
     VooOptions o;
+    o.acceptance = VooAcceptance::paper_radius;
     o.iterations = 200;
     o.max_inner_tries = max_tries;
     o.n_switch = std::min(20, max_tries);

@@ -1,7 +1,7 @@
 #define BOOST_TEST_MODULE xml
 #include <boost/test/unit_test.hpp>
 
-// io/xml.hpp and io/number.hpp on small inline documents: every construct of the reader, the
+// io/xml.hpp and core/number.hpp on small inline documents: every construct of the reader, the
 // location of every node, and an error (with file, line, column) for each malformation.
 #include <string>
 

@@ -1,14 +1,17 @@
 #pragma once
-// lego: the umbrella header. Includes every public module; the lower floor (core, lie, kinematics,
-// nn, opt, metrics, io) first, then the design pipeline built on it (design, retarget, pipeline).
+// lego: the generic toolkit — every public header of the lower floor (core, lie, kinematics, nn, opt,
+// metrics, stats, geometry, io, plot). Nothing here is compiled until it is used: every function
+// that does real work is a template. The LEGO paper's pipeline built on it (design, retarget,
+// pipeline, report) is <lego/paper.hpp>.
 
 #include "lego/core/error.hpp"
+#include "lego/core/number.hpp"
 #include "lego/core/parallel.hpp"
 #include "lego/core/rng.hpp"
 #include "lego/core/scalar.hpp"
 #include "lego/core/sincos.hpp"
-
 #include "lego/core/types.hpp"
+
 #include "lego/lie/screw.hpp"
 #include "lego/lie/se3.hpp"
 #include "lego/lie/so3.hpp"
@@ -30,37 +33,20 @@
 #include "lego/metrics/mpjpe.hpp"
 #include "lego/metrics/procrustes.hpp"
 
+#include "lego/stats/kmeans.hpp"
+#include "lego/stats/rank_tests.hpp"
+#include "lego/stats/summary.hpp"
+
+#include "lego/geometry/convex_hull.hpp"
+
 #include "lego/io/bvh.hpp"
 #include "lego/io/bvh_fk.hpp"
+#include "lego/io/csv.hpp"
 #include "lego/io/load_robot.hpp"
 #include "lego/io/mjcf.hpp"
-#include "lego/core/number.hpp"
 #include "lego/io/robot.hpp"
 #include "lego/io/urdf.hpp"
 #include "lego/io/xml.hpp"
 
-#include "lego/design/apose.hpp"
-#include "lego/design/auto_curate.hpp"
-#include "lego/design/curation.hpp"
-#include "lego/design/decode.hpp"
-#include "lego/design/dh_features.hpp"
-#include "lego/design/mirror.hpp"
-#include "lego/design/screw_features.hpp"
-#include "lego/design/taxonomy.hpp"
-
-// retarget/ (issue 6): human JOI from BVH, scaled-direction targets, per-frame IK.
-#include "lego/retarget/human.hpp"
-#include "lego/retarget/retarget.hpp"
-#include "lego/retarget/targets.hpp"
-
-// pipeline/ experiments (issue 7); objective.hpp and the retarget/ headers are listed by their owner.
-#include "lego/pipeline/csv_table.hpp"
-#include "lego/pipeline/design_mjcf.hpp"
-#include "lego/pipeline/experiments.hpp"
-#include "lego/pipeline/figures.hpp"
-#include "lego/pipeline/kmeans.hpp"
-#include "lego/pipeline/latent_models.hpp"
-#include "lego/pipeline/motion_file.hpp"
-#include "lego/pipeline/objective.hpp"  // issue 6
-#include "lego/pipeline/stats.hpp"
-#include "lego/pipeline/viewer_html.hpp"
+#include "lego/plot/labels.hpp"
+#include "lego/plot/svg.hpp"

@@ -1,5 +1,5 @@
 # libFuzzer targets of the file readers (configure with clang and -DLEGO_BUILD_FUZZERS=ON;
-# tests/fuzz/run_smoke.sh does both and runs each target briefly, seeded with ../shared/data).
+# tests/fuzz/run_smoke.sh does both and runs each target briefly, seeded with the shared data).
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(WARNING "LEGO_BUILD_FUZZERS needs clang (libFuzzer); no fuzz targets with ${CMAKE_CXX_COMPILER_ID}")
   return()

@@ -2,7 +2,7 @@
 # Fuzz smoke run: tests/fuzz/run_smoke.sh BUILD_DIR [SECONDS_PER_TARGET=30]
 # Configures a clang build with -DLEGO_BUILD_FUZZERS=ON in BUILD_DIR, builds every fuzz target
 # (fuzz_xml, fuzz_mjcf, fuzz_urdf and fuzz_bvh when present) and runs each for SECONDS under
-# ASan/UBSan, seeded with the real files of ../shared/data and tests/data/bad (copied into a
+# ASan/UBSan, seeded with the real files of the shared data folder and tests/data/bad (copied into a
 # temporary corpus at run time). Exits non-zero on any crash, leak, sanitizer report or timeout.
 set -euo pipefail
 build=${1:?usage: run_smoke.sh BUILD_DIR [SECONDS]}
@@ -20,7 +20,7 @@ targets=()
 for t in fuzz_xml fuzz_mjcf fuzz_urdf fuzz_bvh; do
   [ -f "$repo/tests/fuzz/$t.cpp" ] && targets+=("$t")
 done
-for t in "${targets[@]}"; do cmake --build "$build" --target "$t" -j1; done
+cmake --build "$build" --target "${targets[@]}" -j2
 
 mkdir -p "$build/fuzz-artifacts"
 work=$(mktemp -d)

@@ -101,8 +101,8 @@ inline BodyTree random_tree(Rng& rng, int n, double prismatic_fraction = 0.1, do
 }
 
 // The 20-joint humanoid upper body of the benchmarks: torso 2 (yaw, pitch), neck 2, and per side a
-// shoulder-girdle joint and a 7-joint arm (the "torso 2, neck 2, two 7-joint arms" adds up to
-// 18; the girdles make the 20); points of interest (frames, in order): l_shoulder, l_elbow, l_wrist,
+// shoulder-girdle joint and a 7-joint arm (torso 2, neck 2 and two 7-joint arms make 18; the girdles
+// make the 20); points of interest (frames, in order): l_shoulder, l_elbow, l_wrist,
 // r_shoulder, r_elbow, r_wrist.
 inline kinematics::Model humanoid_upper_body() {
   using kinematics::Joint;

@@ -86,9 +86,6 @@ class AutoencoderTpl {
   Decoder decoder;
 };
 
-// The paper's sizes: 120 (screw) or 105 (DH) inputs, hidden 64 and 32, latent 2 or 3.
-template <class Scalar, int In, int Latent> using PaperAutoencoderTpl = AutoencoderTpl<Scalar, In, 64, 32, Latent>;
-template <int In, int Latent> using PaperAutoencoder = PaperAutoencoderTpl<double, In, Latent>;
 
 // Every buffer one training step needs, for batches of up to max_batch samples (allocated once).
 template <class Scalar, int In, int H1, int H2, int Latent>

@@ -25,7 +25,7 @@
 //     W̄_l += Ȳ_l X_lᵀ,   b̄_l += Σ_b ā_{l,b},   [h̄_l | H̄_l] = W_lᵀ Ȳ_l,
 //   and z̄ = h̄_0 (H_0 = I is constant). Checked against finite differences and torch.autograd.
 //
-// Latent augmentation (REFERENCE.md §2; matched to IRVAE's relaxed_distortion_measure): a uniform
+// Latent augmentation (paper App. D, docs/latent.md; matched to IRVAE's relaxed_distortion_measure): a uniform
 // random permutation π of the batch (torch.randperm) and α_b ~ U[−η, 1 + η) per sample, η = 0.2,
 //   z_aug,b = α_b z_b + (1 − α_b) z_π(b).
 // In IRVAE the encoder output is not detached, so the L_iso gradient flows through z_aug into the

@@ -465,8 +465,4 @@ void backward(const MlpTpl<Scalar, W...>& net, MlpDataTpl<Scalar, W...>& data, c
   detail::backward_layers<Net::kLayers - 1>(net, data, grad.data(), input_gradient);
 }
 
-// The paper's networks: encoder 120 → 64 → 32 → z and decoder z → 32 → 64 → 120 (screw), 105 for DH.
-template <class Scalar, int Latent, int In = 120> using EncoderTpl = MlpTpl<Scalar, In, 64, 32, Latent>;
-template <class Scalar, int Latent, int Out = 120> using DecoderTpl = MlpTpl<Scalar, Latent, 32, 64, Out>;
-
 }  // namespace lego::nn

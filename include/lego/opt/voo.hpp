@@ -1,6 +1,6 @@
 #pragma once
-// Voronoi Optimistic Optimization (Kim et al. 2020) for minimisation over a box, in the variant of
-// the LEGO paper (App. E; ../shared/REFERENCE.md §4):
+// Voronoi Optimistic Optimization (Kim et al. 2020) for minimisation over a box, with the sampling
+// scheme of the LEGO paper (App. E):
 //   n_init uniform samples, then one candidate per iteration: with probability p_global a uniform
 //   sample of the box, otherwise a sample in the best point's Voronoi cell: uniform candidates of the
 //   box for the first n_switch tries, then a Gaussian at the best point b with σ = σ_c·sqrt(r/d),
@@ -8,9 +8,9 @@
 //   and after max_inner_tries the candidate closest to acceptance.
 //
 // Choices (documented in the contracts below):
-//  - Acceptance: VooAcceptance::paper_radius (default) reads the paper literally, ‖c − b‖ < r with r
-//    the squared distance; VooAcceptance::exact_voronoi is Kim et al.'s test (c strictly nearer to b
-//    than to every other point). σ uses the same r in both.
+//  - Acceptance: VooAcceptance::exact_voronoi (default) is Kim et al.'s test (c strictly nearer to b
+//    than to every other point); VooAcceptance::paper_radius reads the LEGO paper literally,
+//    ‖c − b‖ < r with r the squared distance (pipeline/protocol.hpp asks for it). σ uses the same r.
 //  - Gaussian samples are truncated to the box by per-coordinate rejection (sample_truncated_gaussian),
 //    which is the exact truncated Gaussian, never hangs, and does not pile mass on the faces as
 //    clipping would.
@@ -51,7 +51,8 @@ enum class VooSampleKind : std::uint8_t {
   local_fallback,  // none accepted in max_inner_tries: the candidate closest to acceptance
 };
 
-// The paper's constants (App. E, Table: VOO hyperparameters) are the defaults.
+// Defaults: Kim et al.'s Voronoi acceptance with the sampling constants of the LEGO paper's App. E
+// (they suit boxes of a few dimensions); pipeline::paper_voo_options() is the paper's full setting.
 struct VooOptions {
   int n_init = 16;           // initial uniform samples (>= 2: the geometry needs two points)
   int iterations = 30;       // evaluations after the initial design (the paper's T); minimize() only
@@ -59,7 +60,7 @@ struct VooOptions {
   double sigma_c = 0.6;      // Gaussian coefficient, >= 0
   int n_switch = 20;         // uniform tries before switching to the Gaussian, >= 0
   int max_inner_tries = 500; // tries per local sample (uniform + Gaussian), >= 1
-  VooAcceptance acceptance = VooAcceptance::paper_radius;
+  VooAcceptance acceptance = VooAcceptance::exact_voronoi;
   int batch_size = 1;        // candidates per ask() after the initial design; 1 = the paper
   int threads = 1;           // minimize(): evaluation threads; never changes the result
 

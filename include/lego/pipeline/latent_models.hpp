@@ -15,6 +15,7 @@
 #include "lego/design/decode.hpp"
 #include "lego/design/dh_features.hpp"
 #include "lego/nn/autoencoder.hpp"
+#include "lego/pipeline/protocol.hpp"
 
 namespace lego::pipeline {
 
@@ -52,7 +53,7 @@ inline int method_dim(Method m) {
   return m == Method::baseline ? design::screw_features : m == Method::screw_isoae_3d ? 3 : 2;
 }
 
-// How the latent models are trained (paper App. D defaults; iso_weight kept an option, REFERENCE §2).
+// How the latent models are trained (App. D defaults; the iso weight stays an option: docs/latent.md).
 struct LatentTrainOptions {
   double iso_weight = 1e-7;
   int epochs = 1000;
@@ -62,51 +63,55 @@ struct LatentTrainOptions {
   int threads = 2;                // models are trained concurrently; never changes the weights
 };
 
-struct LatentModels {
-  nn::PaperAutoencoder<design::screw_features, 2> screw_isoae, screw_ae;
-  nn::PaperAutoencoder<design::screw_features, 3> screw_isoae_3d;
-  nn::PaperAutoencoder<design::dh_features, 2> dh_isoae;
+template <class Scalar>
+struct LatentModelsTpl {
+  PaperAutoencoderTpl<Scalar, design::screw_features, 2> screw_isoae, screw_ae;
+  PaperAutoencoderTpl<Scalar, design::screw_features, 3> screw_isoae_3d;
+  PaperAutoencoderTpl<Scalar, design::dh_features, 2> dh_isoae;
   LatentTrainOptions options;
   // Final training reconstruction MSE per model (screw_isoae, screw_ae, screw_isoae_3d, dh_isoae).
-  double final_mse[4] = {0, 0, 0, 0};
+  Scalar final_mse[4] = {0, 0, 0, 0};
 };
+using LatentModels = LatentModelsTpl<double>;
 
 // Trains the four models on screw (120 × N) and dh (105 × N) feature columns. The screw AE and
 // IsoAE share one seed (nn::train: same initialisation and batches, only the loss differs), so the
 // ablation isolates the isometric term. Throws what nn::train throws.
-inline LatentModels train_latent_models(const Eigen::MatrixXd& screw, const Eigen::MatrixXd& dh,
-                                        const LatentTrainOptions& options) {
+template <class DS, class DD>
+LatentModelsTpl<typename DS::Scalar> train_latent_models(const Eigen::MatrixBase<DS>& screw, const Eigen::MatrixBase<DD>& dh,
+                                                         const LatentTrainOptions& options) {
+  using S = typename DS::Scalar;
   require(screw.rows() == design::screw_features && dh.rows() == design::dh_features && screw.cols() >= 2,
           "train_latent_models: expected 120 × N screw and 105 × N DH features");
-  LatentModels m;
+  LatentModelsTpl<S> m;
   m.options = options;
   auto opts = [&](double iso, std::uint64_t k) {
-    nn::TrainOptions o;
+    nn::TrainOptionsTpl<S> o;
     o.epochs = options.epochs;
     o.batch_size = options.batch_size;
-    o.iso_weight = iso;
-    o.adam.lr = options.lr;
+    o.iso_weight = S(iso);
+    o.adam.lr = S(options.lr);
     o.seed = Rng::derive_seed(options.seed, k);
     return o;
   };
   // The last epoch's reconstruction MSE (NaN-free 0 when epochs = 0: only the initialisation ran).
-  auto last = [](const nn::TrainHistory& h) { return h.reconstruction.empty() ? 0.0 : h.reconstruction.back(); };
-  auto job = [&](int i) {
+  auto last = [](const nn::TrainHistoryTpl<S>& h) { return h.reconstruction.empty() ? S(0) : h.reconstruction.back(); };
+  // Each model's weights depend only on its own seed, whichever thread trains it.
+  parallel_for(4, options.threads, [&](int i, int) {
     switch (i) {
       case 0: m.final_mse[0] = last(nn::train(m.screw_isoae, screw, opts(options.iso_weight, 0))); break;
       case 1: m.final_mse[1] = last(nn::train(m.screw_ae, screw, opts(0.0, 0))); break;
       case 2: m.final_mse[2] = last(nn::train(m.screw_isoae_3d, screw, opts(options.iso_weight, 1))); break;
       case 3: m.final_mse[3] = last(nn::train(m.dh_isoae, dh, opts(options.iso_weight, 2))); break;
     }
-  };
-  // Each model's weights depend only on its own seed, whichever thread trains it.
-  parallel_for(4, options.threads, [&](int i, int) { job(i); });
+  });
   return m;
 }
 
 // The design vector of method m at point z of its box: g(z) for a latent method, z itself for the
 // baseline (120-D screw or 105-D DH, see method_is_dh).
-inline Eigen::VectorXd method_vector(const LatentModels& models, Method m, const Eigen::Ref<const Eigen::VectorXd>& z) {
+template <class S, class D>
+VectorX<S> method_vector(const LatentModelsTpl<S>& models, Method m, const Eigen::MatrixBase<D>& z) {
   require(z.size() == method_dim(m), "method_vector: point of the wrong dimension");
   switch (m) {
     case Method::baseline: return z;
@@ -123,9 +128,24 @@ inline bool method_is_dh(Method m) { return m == Method::dh_isoae; }
 
 // The mirrored full upper body of method m at z (decode_screw or decode_dh of method_vector).
 // Throws InvalidArgument when the decoded vector is not finite.
-inline design::DecodedDesign method_design(const LatentModels& models, Method m, const Eigen::Ref<const Eigen::VectorXd>& z) {
-  const Eigen::VectorXd x = method_vector(models, m, z);
+template <class S, class D>
+auto method_design(const LatentModelsTpl<S>& models, Method m, const Eigen::MatrixBase<D>& z) {
+  const VectorX<S> x = method_vector(models, m, z);
   return method_is_dh(m) ? design::decode_dh(x) : design::decode_screw(x);
+}
+
+// The designs of method m at `count` evenly spaced points from a to b (both included): how joints
+// appear and disappear along a line of the latent space (Fig. 4's strip). count ≥ 2.
+template <class S, class DA, class DB>
+auto designs_along(const LatentModelsTpl<S>& models, Method m, const Eigen::MatrixBase<DA>& a, const Eigen::MatrixBase<DB>& b,
+                   int count) {
+  require(count >= 2 && a.size() == b.size(), "designs_along: count >= 2 and points of one dimension required");
+  std::vector<decltype(method_design(models, m, a))> out;
+  for (int k = 0; k < count; ++k) {
+    const S t = S(k) / S(count - 1);
+    out.push_back(method_design(models, m, VectorX<S>((1 - t) * a + t * b)));
+  }
+  return out;
 }
 
 }  // namespace lego::pipeline

@@ -8,23 +8,25 @@
 
 #include "lego/core/error.hpp"
 #include "lego/design/taxonomy.hpp"
-#include "lego/pipeline/csv_table.hpp"
+#include "lego/core/number.hpp"
+#include "lego/io/csv.hpp"
 #include "lego/retarget/human.hpp"
 
 namespace lego::pipeline {
 
 // The table of `m` (see the file comment); `source` is recorded as the '# source' line.
-inline CsvTable motion_table(const retarget::HumanMotion& m, const std::string& source) {
-  CsvTable t;
+template <class S>
+io::CsvTable motion_table(const retarget::HumanMotionTpl<S>& m, const std::string& source) {
+  io::CsvTable t;
   t.comments = {{"lego-motion", "1"},
                 {"source", source},
-                {"frame_time", format_number(m.frame_time)},
+                {"frame_time", format_number(double(m.frame_time))},
                 {"tpose_dropped", m.tpose_dropped ? "1" : "0"},
                 {"source_frames", std::to_string(m.source_frames)},
-                {"max_pelvis_tilt", format_number(m.max_pelvis_tilt)}};
+                {"max_pelvis_tilt", format_number(double(m.max_pelvis_tilt))}};
   std::string facing;
   for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c) facing += (facing.empty() ? "" : " ") + format_number(m.facing(r, c));
+    for (int c = 0; c < 3; ++c) facing += (facing.empty() ? "" : " ") + format_number(double(m.facing(r, c)));
   t.comments.emplace_back("facing", facing);
   t.header = {"frame", "neck_x", "neck_y", "neck_z"};
   for (auto name : design::joi_frames)
@@ -33,16 +35,17 @@ inline CsvTable motion_table(const retarget::HumanMotion& m, const std::string& 
   t.values.resize(F, 3 + 3 * retarget::num_joi);
   for (int f = 0; f < F; ++f) {
     t.ids.push_back(std::to_string(f));
-    t.values.row(f).head<3>() = m.neck.col(f).transpose();
+    t.values.row(f).head<3>() = m.neck.col(f).transpose().template cast<double>();
     for (int k = 0; k < retarget::num_joi; ++k)
-      t.values.row(f).segment<3>(3 + 3 * k) = m.joi.col(Eigen::Index(retarget::num_joi) * f + k).transpose();
+      t.values.row(f).segment<3>(3 + 3 * k) = m.joi.col(Eigen::Index(retarget::num_joi) * f + k).transpose().template cast<double>();
   }
   return t;
 }
 
 // The HumanMotion stored in table `t` (as motion_table wrote it); throws ParseError naming `source`
 // when a key is missing or malformed or the columns are not the expected 21.
-inline retarget::HumanMotion motion_from_table(const CsvTable& t, const std::string& source) {
+template <class S = double>
+retarget::HumanMotionTpl<S> motion_from_table(const io::CsvTable& t, const std::string& source) {
   if (t.comment("lego-motion", source) != "1") throw ParseError(source, 0, 0, "expected '# lego-motion 1'");
   if (t.values.cols() != 3 + 3 * retarget::num_joi || t.values.rows() < 1)
     throw ParseError(source, 0, 0, "expected at least one frame of 21 values (neck and 6 JOI)");
@@ -51,27 +54,30 @@ inline retarget::HumanMotion motion_from_table(const CsvTable& t, const std::str
     if (lego::parse_finite_double(t.comment(key, source), v)) throw ParseError(source, 0, 0, "'# " + key + "' is not a number");
     return v;
   };
-  retarget::HumanMotion m;
-  m.frame_time = number("frame_time");
+  retarget::HumanMotionTpl<S> m;
+  m.frame_time = S(number("frame_time"));
   m.tpose_dropped = t.comment("tpose_dropped", source) == "1";
   m.source_frames = int(number("source_frames"));
-  m.max_pelvis_tilt = number("max_pelvis_tilt");
+  m.max_pelvis_tilt = S(number("max_pelvis_tilt"));
   double facing[9];
   lego::to_finite_doubles(t.comment("facing", source), facing, 9, lego::TextLocation{&source, 0, 0}, "facing");
   for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c) m.facing(r, c) = facing[3 * r + c];
+    for (int c = 0; c < 3; ++c) m.facing(r, c) = S(facing[3 * r + c]);
   const Eigen::Index F = t.values.rows();
   m.neck.resize(3, F);
   m.joi.resize(3, Eigen::Index(retarget::num_joi) * F);
   for (Eigen::Index f = 0; f < F; ++f) {
-    m.neck.col(f) = t.values.row(f).head<3>().transpose();
+    m.neck.col(f) = t.values.row(f).head<3>().transpose().template cast<S>();
     for (int k = 0; k < retarget::num_joi; ++k)
-      m.joi.col(Eigen::Index(retarget::num_joi) * f + k) = t.values.row(f).segment<3>(3 + 3 * k).transpose();
+      m.joi.col(Eigen::Index(retarget::num_joi) * f + k) = t.values.row(f).segment<3>(3 + 3 * k).transpose().template cast<S>();
   }
   return m;
 }
 
 // Reads an embedded motion file (ParseError on any problem).
-inline retarget::HumanMotion load_motion_file(const std::string& path) { return motion_from_table(load_csv_table(path), path); }
+template <class S = double>
+retarget::HumanMotionTpl<S> load_motion_file(const std::string& path) {
+  return motion_from_table<S>(io::load_csv_table(path), path);
+}
 
 }  // namespace lego::pipeline

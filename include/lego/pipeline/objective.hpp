@@ -126,18 +126,18 @@ ObjectiveValueTpl<S> objective(const kinematics::ModelTpl<S>& model, int n_tot, 
 // J of the 120-D screw design x (design::decode_screw → mirrored Model, N_tot its active joints)
 // over `motions`. Never throws for a bad design: a vector that does not decode, or any failure while
 // scoring it, gives value = +∞ with the reason in `failure`.
-template <class D>
-ObjectiveValueTpl<double> objective(const Eigen::MatrixBase<D>& x, const std::vector<retarget::HumanMotionTpl<double>>& motions,
-                                    ObjectiveWorkspaceTpl<double>& ws, const ObjectiveOptionsTpl<double>& options = {}) {
-  ObjectiveValueTpl<double> J;
+template <class D, class S = typename D::Scalar>
+ObjectiveValueTpl<S> objective(const Eigen::MatrixBase<D>& x, const std::vector<retarget::HumanMotionTpl<S>>& motions,
+                               ObjectiveWorkspaceTpl<S>& ws, const ObjectiveOptionsTpl<S>& options = {}) {
+  ObjectiveValueTpl<S> J;
   try {
-    const design::DecodedDesign d = design::decode_screw(x);
+    const auto d = design::decode_screw(x);
     J = objective(d.model, d.n_tot, motions, ws, options);
   } catch (const Error& e) {
     J = {};
     J.failure = e.what();
   }
-  if (!J.ok()) J.value = ScalarTraits<double>::infinity();
+  if (!J.ok()) J.value = ScalarTraits<S>::infinity();
   return J;
 }
 

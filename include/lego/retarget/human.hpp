@@ -221,6 +221,29 @@ HumanMotionTpl<S> human_motion(const io::BvhMotionTpl<S>& motion, const HumanOpt
   return out;
 }
 
+// Several prepared motions as one, frames one after another (for a viewer of a motion set); the
+// scalars are the first motion's, except source_frames (summed) and max_pelvis_tilt (the largest).
+// Throws InvalidArgument for an empty list.
+template <class S>
+HumanMotionTpl<S> concatenate(const std::vector<HumanMotionTpl<S>>& parts) {
+  require(!parts.empty(), "concatenate: no motions");
+  HumanMotionTpl<S> m = parts.front();
+  int F = 0;
+  for (const auto& p : parts) F += p.num_frames();
+  m.joi.resize(3, Eigen::Index(num_joi) * F);
+  m.neck.resize(3, F);
+  m.source_frames = 0;
+  int f0 = 0;
+  for (const auto& p : parts) {
+    m.joi.middleCols(Eigen::Index(num_joi) * f0, Eigen::Index(num_joi) * p.num_frames()) = p.joi;
+    m.neck.middleCols(f0, p.num_frames()) = p.neck;
+    m.source_frames += p.source_frames;
+    m.max_pelvis_tilt = std::max(m.max_pelvis_tilt, p.max_pelvis_tilt);
+    f0 += p.num_frames();
+  }
+  return m;
+}
+
 // human_motion() of the BVH file at `path` (io::load_bvh errors propagate).
 template <class S = double>
 HumanMotionTpl<S> load_human_motion(const std::string& path, const HumanOptionsTpl<S>& options = {}) {

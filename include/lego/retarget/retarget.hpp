@@ -21,8 +21,8 @@ namespace lego::retarget {
 
 template <class Scalar>
 struct RetargetOptionsTpl {
-  // REFERENCE §3 settings: λ² = 1e-2 initially, |dq_i| ≤ 10° per step, ≤ 100 iterations. Targets
-  // are rarely reachable exactly, so the stop that binds is the relative improvement: at 1e-3 a
+  // The settings of the authors' lab code (docs/retargeting.md): λ² = 1e-2 initially, |dq_i| ≤ 10°
+  // per step, ≤ 100 iterations. Targets are rarely reachable exactly, so the stop that binds is the relative improvement: at 1e-3 a
   // frame takes ~6 iterations instead of ~32 for full convergence, and the PA-MPJPE of the curated
   // robots moves by 0.8 mm on average (path dependence, not bias: the mean stays within 0.5 mm).
   // Measured by `retarget_table --ik-sweep` (docs/retargeting.md). The tolerance is in model units
@@ -138,6 +138,38 @@ void retarget(const kinematics::ModelTpl<S>& model, RetargetWorkspaceTpl<S>& ws,
     error_sum += r.max_error;
   }
   result.ik.mean_error = F > 0 ? error_sum / S(F) : S(0);
+}
+
+// The results of several motions retargeted onto one model, frames one after another (for a viewer
+// of a motion set); the IK summaries are summed (the mean error weighted by frames). Throws
+// InvalidArgument for an empty list or results of different models.
+template <class S>
+RetargetResultTpl<S> concatenate(const std::vector<RetargetResultTpl<S>>& parts) {
+  require(!parts.empty(), "concatenate: no results");
+  RetargetResultTpl<S> r;
+  int F = 0;
+  for (const auto& p : parts) {
+    require(p.joints.rows() == parts.front().joints.rows(), "concatenate: results of different models");
+    F += p.num_frames();
+  }
+  r.resize(int(parts.front().joints.rows()), F);
+  int f0 = 0;
+  S error_sum(0);
+  for (const auto& p : parts) {
+    const int n = p.num_frames();
+    const Eigen::Index J = num_joi;
+    r.joints.middleCols(f0, n) = p.joints;
+    r.joi.middleCols(J * f0, J * n) = p.joi;
+    r.targets.middleCols(J * f0, J * n) = p.targets;
+    std::copy(p.status.begin(), p.status.end(), r.status.begin() + f0);
+    for (std::size_t k = 0; k < r.ik.status.size(); ++k) r.ik.status[k] += p.ik.status[k];
+    r.ik.iterations += p.ik.iterations;
+    r.ik.max_error = std::max(r.ik.max_error, p.ik.max_error);
+    error_sum += p.ik.mean_error * S(n);
+    f0 += n;
+  }
+  r.ik.mean_error = F > 0 ? error_sum / S(F) : S(0);
+  return r;
 }
 
 }  // namespace lego::retarget

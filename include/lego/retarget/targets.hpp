@@ -1,5 +1,5 @@
 #pragma once
-// IK targets by scaled direction vectors (REFERENCE §3): along base → neck → shoulder → elbow → wrist
+// IK targets by scaled direction vectors (paper §III-C, docs/retargeting.md): along base → neck → shoulder → elbow → wrist
 // on each side, the human's unit direction of each segment times the robot's own length of that
 // segment (measured once at its neutral pose), chained from the robot base. The targets keep the
 // human's pose and the robot's proportions, so a robot of any size can follow a human of any size.

@@ -1,10 +1,10 @@
 #pragma once
-// The numeric CSV tables the pipeline reads and writes (data/robots_*.csv, data/motions/*_joi.csv):
+// Numeric CSV tables (the dataset's data/robots_*.csv, the embedded motions data/motions/*_joi.csv):
 // optional leading '# key value' comment lines, a header line, then rows of an id followed by numbers.
-// Numbers are written as the shortest text that reads back to the same double (std::to_chars) and
+// Numbers are written as the shortest text that reads back to the same double (core/number.hpp) and
 // read with std::from_chars, so a write/read round trip is exact and independent of the locale.
 #include <algorithm>
-#include <charconv>
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -17,7 +17,7 @@
 #include "lego/core/error.hpp"
 #include "lego/core/number.hpp"
 
-namespace lego::pipeline {
+namespace lego::io {
 
 // A table: '# key value' comments, the header's column names, and per row an id and its numbers.
 struct CsvTable {
@@ -66,8 +66,8 @@ inline CsvTable parse_csv_table(std::string_view text, const std::string& source
     if (line.front() == '#') {
       std::string_view rest = line.substr(1);
       std::size_t p = 0;
-      const std::string key(lego::next_token(rest, p));
-      while (p < rest.size() && lego::is_space(rest[p])) ++p;
+      const std::string key(next_token(rest, p));
+      while (p < rest.size() && is_space(rest[p])) ++p;
       t.comments.emplace_back(key, std::string(rest.substr(p)));
       continue;
     }
@@ -85,7 +85,7 @@ inline CsvTable parse_csv_table(std::string_view text, const std::string& source
     std::size_t column = fields[0].size() + 2;
     for (std::size_t i = 1; i < fields.size(); ++i) {
       double v = 0;
-      if (const char* why = lego::parse_finite_double(fields[i], v))
+      if (const char* why = parse_finite_double(fields[i], v))
         throw ParseError(source, line_no, column, std::string(why) + " in column '" + t.header[i] + "'");
       numbers.push_back(v);
       column += fields[i].size() + 1;
@@ -106,20 +106,30 @@ inline CsvTable load_csv_table(const std::string& path) {
   return parse_csv_table(s.str(), path);
 }
 
-// The text of table `t` (comments, header, rows; numbers by format_number; '\n' line ends).
-inline std::string csv_table_text(const CsvTable& t) {
+// The text of table `t` (comments, header, rows; '\n' line ends). Numbers are the shortest text that
+// reads back exactly, or printed with `number_format` (e.g. "%.17g", also exact) when given.
+inline std::string csv_table_text(const CsvTable& t, const char* number_format = nullptr) {
   require(t.header.size() == std::size_t(t.values.cols()) + 1 && t.ids.size() == std::size_t(t.values.rows()),
           "csv_table_text: header, ids and values disagree in size");
   std::string out;
   for (const auto& kv : t.comments) out += "# " + kv.first + " " + kv.second + "\n";
   for (std::size_t i = 0; i < t.header.size(); ++i) out += (i ? "," : "") + t.header[i];
   out += "\n";
+  char buf[64];
   for (Eigen::Index r = 0; r < t.values.rows(); ++r) {
     out += t.ids[std::size_t(r)];
-    for (Eigen::Index c = 0; c < t.values.cols(); ++c) out += "," + format_number(t.values(r, c));
+    for (Eigen::Index c = 0; c < t.values.cols(); ++c) {
+      out += ',';
+      if (number_format) {
+        const int n = std::snprintf(buf, sizeof buf, number_format, t.values(r, c));
+        out.append(buf, std::size_t(std::clamp(n, 0, int(sizeof buf) - 1)));
+      } else {
+        append_number(out, t.values(r, c));
+      }
+    }
     out += "\n";
   }
   return out;
 }
 
-}  // namespace lego::pipeline
+}  // namespace lego::io

@@ -13,40 +13,12 @@
 
 #include <Eigen/Core>
 
-#include "lego/design/decode.hpp"
 #include "lego/design/taxonomy.hpp"
-#include "lego/pipeline/stats.hpp"
-#include "lego/pipeline/viewer_html.hpp"
+#include "lego/plot/svg.hpp"
+#include "lego/stats/summary.hpp"
 
-namespace lego::pipeline {
+namespace lego::report {
 
-namespace detail {
-inline std::string fmt(const char* f, double a) {
-  char b[64];
-  std::snprintf(b, sizeof b, f, a);
-  return b;
-}
-inline std::string svg_text(double x, double y, const std::string& s, int size = 12, const char* anchor = "start",
-                            const char* extra = "") {
-  return "<text x=\"" + fmt("%.1f", x) + "\" y=\"" + fmt("%.1f", y) + "\" font-size=\"" + std::to_string(size) +
-         "\" text-anchor=\"" + anchor + "\" " + extra + ">" + xml_escape(s) + "</text>\n";
-}
-inline std::string svg_line(double x1, double y1, double x2, double y2, const std::string& style) {
-  return "<line x1=\"" + fmt("%.1f", x1) + "\" y1=\"" + fmt("%.1f", y1) + "\" x2=\"" + fmt("%.1f", x2) + "\" y2=\"" +
-         fmt("%.1f", y2) + "\" " + style + "/>\n";
-}
-// "Nice" tick step for a span.
-inline double tick_step(double span, int target = 6) {
-  const double raw = span / target, p = std::pow(10.0, std::floor(std::log10(raw)));
-  for (double m : {1.0, 2.0, 5.0, 10.0})
-    if (m * p >= raw) return m * p;
-  return 10 * p;
-}
-inline const char* palette(int i) {
-  static const char* c[] = {"#1f77b4", "#d62728", "#2ca02c", "#ff7f0e", "#9467bd", "#8c564b", "#e377c2", "#17becf"};
-  return c[i % 8];
-}
-}  // namespace detail
 
 // One curve of the convergence figure: the best-so-far J of every run (each of the same length).
 struct ConvergenceSeries {
@@ -71,7 +43,7 @@ inline std::string convergence_svg(const std::vector<ConvergenceSeries>& series,
   std::vector<double> orc;
   for (double v : oracle)
     if (std::isfinite(v)) orc.push_back(v);
-  const double oracle_mean = orc.empty() ? std::numeric_limits<double>::quiet_NaN() : mean(orc);
+  const double oracle_mean = orc.empty() ? std::numeric_limits<double>::quiet_NaN() : stats::mean(orc);
   if (std::isfinite(oracle_mean)) lo = std::min(lo, oracle_mean), hi = std::max(hi, oracle_mean);
   if (!(hi > lo)) lo = 0, hi = 1;
   const double pad = 0.05 * (hi - lo);
@@ -79,25 +51,24 @@ inline std::string convergence_svg(const std::vector<ConvergenceSeries>& series,
   const double n = double(std::max<std::size_t>(len, 2));
   auto X = [&](double e) { return L + (e - 1) / (n - 1) * (W - L - R); };
   auto Y = [&](double v) { return T + (hi - v) / (hi - lo) * (H - T - B); };
-  std::string s = "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + detail::fmt("%.0f", W) + "\" height=\"" +
-                  detail::fmt("%.0f", H) + "\" font-family=\"sans-serif\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
-  s += detail::svg_text(W / 2, 24, title, 15, "middle");
+  std::string s = plot::begin_svg(W, H);
+  s += plot::text(W / 2, 24, title, 15, "middle");
   // Axes and ticks.
-  s += detail::svg_line(L, H - B, W - R, H - B, "stroke=\"black\"") + detail::svg_line(L, T, L, H - B, "stroke=\"black\"");
-  const double st = detail::tick_step(hi - lo);
+  s += plot::line(L, H - B, W - R, H - B, "stroke=\"black\"") + plot::line(L, T, L, H - B, "stroke=\"black\"");
+  const double st = plot::tick_step(hi - lo);
   for (double v = std::ceil(lo / st) * st; v <= hi; v += st) {
-    s += detail::svg_line(L - 4, Y(v), W - R, Y(v), "stroke=\"#eee\"");
-    s += detail::svg_text(L - 8, Y(v) + 4, detail::fmt("%g", v), 11, "end");
+    s += plot::line(L - 4, Y(v), W - R, Y(v), "stroke=\"#eee\"");
+    s += plot::text(L - 8, Y(v) + 4, plot::format("%g", v), 11, "end");
   }
-  for (int e = 1; e <= int(n); e += (e == 1 ? 4 : 5)) s += detail::svg_text(X(e), H - B + 16, std::to_string(e), 11, "middle");
-  s += detail::svg_text((L + W - R) / 2, H - 18, "evaluation", 13, "middle");
-  s += detail::svg_text(18, (T + H - B) / 2, "best-so-far J (mm)", 13, "middle", "transform=\"rotate(-90 18 260)\"");
+  for (int e = 1; e <= int(n); e += (e == 1 ? 4 : 5)) s += plot::text(X(e), H - B + 16, std::to_string(e), 11, "middle");
+  s += plot::text((L + W - R) / 2, H - 18, "evaluation", 13, "middle");
+  s += plot::text(18, (T + H - B) / 2, "best-so-far J (mm)", 13, "middle", "transform=\"rotate(-90 18 260)\"");
   if (std::isfinite(oracle_mean)) {
-    s += detail::svg_line(L, Y(oracle_mean), W - R, Y(oracle_mean), "stroke=\"#555\" stroke-dasharray=\"6 4\"");
-    s += detail::svg_text(W - R - 4, Y(oracle_mean) - 5, "oracle mean \u03bc = " + detail::fmt("%.1f", oracle_mean), 11, "end");
+    s += plot::line(L, Y(oracle_mean), W - R, Y(oracle_mean), "stroke=\"#555\" stroke-dasharray=\"6 4\"");
+    s += plot::text(W - R - 4, Y(oracle_mean) - 5, "oracle mean \u03bc = " + plot::format("%.1f", oracle_mean), 11, "end");
   }
   for (std::size_t k = 0; k < series.size(); ++k) {
-    const char* col = detail::palette(int(k));
+    const char* col = plot::palette(int(k));
     std::string path;
     const double off = (double(k) - 0.5 * double(series.size() - 1)) * 3.5;
     for (std::size_t e = 0; e < len; ++e) {
@@ -105,18 +76,18 @@ inline std::string convergence_svg(const std::vector<ConvergenceSeries>& series,
       for (const auto& r : series[k].runs)
         if (Eigen::Index(e) < r.size() && std::isfinite(r(Eigen::Index(e)))) v.push_back(r(Eigen::Index(e)));
       if (v.empty()) continue;
-      const Summary q = summarize(v);
-      path += (path.empty() ? "M" : " L") + detail::fmt("%.1f", X(double(e + 1))) + "," + detail::fmt("%.1f", Y(q.mean));
+      const stats::Summary q = stats::summarize(v);
+      path += (path.empty() ? "M" : " L") + plot::format("%.1f", X(double(e + 1))) + "," + plot::format("%.1f", Y(q.mean));
       if (e % std::size_t(bar_every) == 0 || e + 1 == len) {
         const double x = X(double(e + 1)) + off;
-        s += detail::svg_line(x, Y(q.min), x, Y(q.max), std::string("stroke=\"") + col + "\" stroke-width=\"1\"");
-        s += detail::svg_line(x, Y(q.q25), x, Y(q.q75), std::string("stroke=\"") + col + "\" stroke-width=\"4\"");
+        s += plot::line(x, Y(q.min), x, Y(q.max), std::string("stroke=\"") + col + "\" stroke-width=\"1\"");
+        s += plot::line(x, Y(q.q25), x, Y(q.q75), std::string("stroke=\"") + col + "\" stroke-width=\"4\"");
       }
     }
     s += "<path d=\"" + path + "\" fill=\"none\" stroke=\"" + col + "\" stroke-width=\"2\"/>\n";
-    s += detail::svg_line(W - 250, T + 18 + 18 * double(k), W - 225, T + 18 + 18 * double(k),
+    s += plot::line(W - 250, T + 18 + 18 * double(k), W - 225, T + 18 + 18 * double(k),
                           std::string("stroke=\"") + col + "\" stroke-width=\"3\"");
-    s += detail::svg_text(W - 220, T + 22 + 18 * double(k), series[k].label, 12);
+    s += plot::text(W - 220, T + 22 + 18 * double(k), series[k].label, 12);
   }
   // Inset: oracle histogram.
   if (!orc.empty()) {
@@ -127,18 +98,18 @@ inline std::string convergence_svg(const std::vector<ConvergenceSeries>& series,
     std::vector<int> count(bins, 0);
     for (double v : orc) ++count[std::size_t(std::min(bins - 1, int((v - olo) / std::max(ohi - olo, 1e-12) * bins)))];
     const int cmax = *std::max_element(count.begin(), count.end());
-    s += "<rect x=\"" + detail::fmt("%.1f", ix) + "\" y=\"" + detail::fmt("%.1f", iy) + "\" width=\"" + detail::fmt("%.1f", iw) +
-         "\" height=\"" + detail::fmt("%.1f", ih) + "\" fill=\"white\" stroke=\"#999\"/>\n";
+    s += "<rect x=\"" + plot::format("%.1f", ix) + "\" y=\"" + plot::format("%.1f", iy) + "\" width=\"" + plot::format("%.1f", iw) +
+         "\" height=\"" + plot::format("%.1f", ih) + "\" fill=\"white\" stroke=\"#999\"/>\n";
     for (int b = 0; b < bins; ++b) {
       const double bh = (ih - 30) * count[std::size_t(b)] / double(std::max(cmax, 1));
-      s += "<rect x=\"" + detail::fmt("%.1f", ix + 5 + (iw - 10) * b / bins) + "\" y=\"" + detail::fmt("%.1f", iy + ih - 15 - bh) +
-           "\" width=\"" + detail::fmt("%.1f", (iw - 10) / bins - 1) + "\" height=\"" + detail::fmt("%.1f", bh) + "\" fill=\"#bbb\"/>\n";
+      s += "<rect x=\"" + plot::format("%.1f", ix + 5 + (iw - 10) * b / bins) + "\" y=\"" + plot::format("%.1f", iy + ih - 15 - bh) +
+           "\" width=\"" + plot::format("%.1f", (iw - 10) / bins - 1) + "\" height=\"" + plot::format("%.1f", bh) + "\" fill=\"#bbb\"/>\n";
     }
     const double mx = ix + 5 + (iw - 10) * (oracle_mean - olo) / std::max(ohi - olo, 1e-12);
-    s += detail::svg_line(mx, iy + 14, mx, iy + ih - 15, "stroke=\"black\" stroke-dasharray=\"4 3\"");
-    s += detail::svg_text(ix + 5, iy + 12, "oracle: J at " + std::to_string(orc.size()) + " uniform latent samples", 10);
-    s += detail::svg_text(ix + 5, iy + ih - 3, detail::fmt("%.0f", olo), 10);
-    s += detail::svg_text(ix + iw - 5, iy + ih - 3, detail::fmt("%.0f", ohi), 10, "end");
+    s += plot::line(mx, iy + 14, mx, iy + ih - 15, "stroke=\"black\" stroke-dasharray=\"4 3\"");
+    s += plot::text(ix + 5, iy + 12, "oracle: J at " + std::to_string(orc.size()) + " uniform latent samples", 10);
+    s += plot::text(ix + 5, iy + ih - 3, plot::format("%.0f", olo), 10);
+    s += plot::text(ix + iw - 5, iy + ih - 3, plot::format("%.0f", ohi), 10, "end");
   }
   s += "</svg>\n";
   return s;
@@ -146,19 +117,20 @@ inline std::string convergence_svg(const std::vector<ConvergenceSeries>& series,
 
 // Front-view stick figure (robot's left on the viewer's right, up up) of a decoded design at its
 // A-pose, centred at (cx, base_y), `scale` pixels per model unit: links to parents, joints coloured
-// by group, JOI as red dots.
-inline std::string stick_figure_svg(const design::DecodedDesign& d, double cx, double base_y, double scale) {
+// by group, JOI as red dots. Design: a design::DecodedDesignTpl (any scalar).
+template <class Design>
+std::string stick_figure_svg(const Design& d, double cx, double base_y, double scale) {
   const auto& M = d.model;
-  auto P = [&](const Eigen::Vector3d& p) { return Eigen::Vector2d(cx + scale * p.y(), base_y - scale * p.z()); };
-  auto anchor = [&](int j) { return j < 0 ? Eigen::Vector3d::Zero() : Eigen::Vector3d(M.joints()[std::size_t(j)].anchor); };
+  auto P = [&](const auto& p) { return Eigen::Vector2d(cx + scale * double(p.y()), base_y - scale * double(p.z())); };
+  auto anchor = [&](int j) { return j < 0 ? Eigen::Vector3d::Zero() : Eigen::Vector3d(M.joints()[std::size_t(j)].anchor.template cast<double>()); };
   std::string s;
   for (int j = 0; j < M.num_joints(); ++j) {
     const Eigen::Vector2d a = P(anchor(M.joints()[std::size_t(j)].parent)), b = P(anchor(j));
-    s += detail::svg_line(a.x(), a.y(), b.x(), b.y(), "stroke=\"#777\" stroke-width=\"2\"");
+    s += plot::line(a.x(), a.y(), b.x(), b.y(), "stroke=\"#777\" stroke-width=\"2\"");
   }
   for (int f = 0; f < M.num_frames(); ++f) {
     const Eigen::Vector2d a = P(anchor(M.frames()[std::size_t(f)].joint)), b = P(M.frames()[std::size_t(f)].pose.p);
-    s += detail::svg_line(a.x(), a.y(), b.x(), b.y(), "stroke=\"#777\" stroke-width=\"2\"");
+    s += plot::line(a.x(), a.y(), b.x(), b.y(), "stroke=\"#777\" stroke-width=\"2\"");
   }
   for (int j = 0; j < M.num_joints(); ++j) {
     const Eigen::Vector2d b = P(anchor(j));
@@ -166,12 +138,12 @@ inline std::string stick_figure_svg(const design::DecodedDesign& d, double cx, d
     const int g = name.rfind("torso", 0) == 0 ? 0 : name.rfind("neck", 0) == 0 ? 1
                 : name.find("shoulder") != std::string::npos || name.find("girdle") != std::string::npos ? 2
                 : name.find("wrist") != std::string::npos ? 4 : 3;
-    s += "<circle cx=\"" + detail::fmt("%.1f", b.x()) + "\" cy=\"" + detail::fmt("%.1f", b.y()) + "\" r=\"3\" fill=\"" +
-         detail::palette(g) + "\"/>\n";
+    s += "<circle cx=\"" + plot::format("%.1f", b.x()) + "\" cy=\"" + plot::format("%.1f", b.y()) + "\" r=\"3\" fill=\"" +
+         plot::palette(g) + "\"/>\n";
   }
   for (int f = 0; f < M.num_frames(); ++f) {
     const Eigen::Vector2d b = P(M.frames()[std::size_t(f)].pose.p);
-    s += "<circle cx=\"" + detail::fmt("%.1f", b.x()) + "\" cy=\"" + detail::fmt("%.1f", b.y()) + "\" r=\"2\" fill=\"#d00\"/>\n";
+    s += "<circle cx=\"" + plot::format("%.1f", b.x()) + "\" cy=\"" + plot::format("%.1f", b.y()) + "\" r=\"2\" fill=\"#d00\"/>\n";
   }
   return s;
 }
@@ -184,10 +156,10 @@ struct LatentStar {
 
 // Fig. 4 as SVG: the 2-D codes (2 × N) labelled by `ids` and coloured by `cluster`, the stars, and
 // under the map the strip of decoded designs `strip` (with captions) drawn as stick figures.
-inline std::string latent_map_svg(const Eigen::MatrixXd& codes, const std::vector<std::string>& ids,
-                                  const std::vector<int>& cluster, const std::vector<LatentStar>& stars,
-                                  const std::vector<design::DecodedDesign>& strip, const std::vector<std::string>& captions,
-                                  const std::string& title) {
+template <class Design>
+std::string latent_map_svg(const Eigen::MatrixXd& codes, const std::vector<std::string>& ids, const std::vector<int>& cluster,
+                           const std::vector<LatentStar>& stars, const std::vector<Design>& strip,
+                           const std::vector<std::string>& captions, const std::string& title) {
   require(codes.rows() == 2 && std::size_t(codes.cols()) == ids.size() && ids.size() == cluster.size() &&
               strip.size() == captions.size(),
           "latent_map_svg: sizes disagree");
@@ -199,52 +171,53 @@ inline std::string latent_map_svg(const Eigen::MatrixXd& codes, const std::vecto
   lo -= 0.08 * span, hi += 0.08 * span, span = hi - lo;
   auto X = [&](double v) { return L + (v - lo.x()) / span.x() * (W - L - R); };
   auto Y = [&](double v) { return T + (hi.y() - v) / span.y() * (MH - T - B); };
-  std::string s = "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + detail::fmt("%.0f", W) + "\" height=\"" +
-                  detail::fmt("%.0f", H) + "\" font-family=\"sans-serif\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
-  s += detail::svg_text(W / 2, 24, title, 15, "middle");
-  s += "<rect x=\"" + detail::fmt("%.1f", L) + "\" y=\"" + detail::fmt("%.1f", T) + "\" width=\"" + detail::fmt("%.1f", W - L - R) +
-       "\" height=\"" + detail::fmt("%.1f", MH - T - B) + "\" fill=\"none\" stroke=\"black\"/>\n";
+  std::string s = plot::begin_svg(W, H);
+  s += plot::text(W / 2, 24, title, 15, "middle");
+  s += "<rect x=\"" + plot::format("%.1f", L) + "\" y=\"" + plot::format("%.1f", T) + "\" width=\"" + plot::format("%.1f", W - L - R) +
+       "\" height=\"" + plot::format("%.1f", MH - T - B) + "\" fill=\"none\" stroke=\"black\"/>\n";
   for (int a = 0; a < 2; ++a) {
-    const double l = a ? lo.y() : lo.x(), h = a ? hi.y() : hi.x(), st = detail::tick_step(h - l);
+    const double l = a ? lo.y() : lo.x(), h = a ? hi.y() : hi.x(), st = plot::tick_step(h - l);
     for (double v = std::ceil(l / st) * st; v <= h; v += st) {
-      if (a == 0) s += detail::svg_text(X(v), MH - B + 16, detail::fmt("%g", v), 11, "middle");
-      else s += detail::svg_text(L - 6, Y(v) + 4, detail::fmt("%g", v), 11, "end");
+      if (a == 0) s += plot::text(X(v), MH - B + 16, plot::format("%g", v), 11, "middle");
+      else s += plot::text(L - 6, Y(v) + 4, plot::format("%g", v), 11, "end");
     }
   }
-  s += detail::svg_text((L + W - R) / 2, MH - 14, "z\u2081", 13, "middle") + detail::svg_text(20, (T + MH - B) / 2, "z\u2082", 13, "middle");
+  s += plot::text((L + W - R) / 2, MH - 14, "z\u2081", 13, "middle") + plot::text(20, (T + MH - B) / 2, "z\u2082", 13, "middle");
   for (Eigen::Index i = 0; i < codes.cols(); ++i) {
     const double x = X(codes(0, i)), y = Y(codes(1, i));
-    s += "<circle cx=\"" + detail::fmt("%.1f", x) + "\" cy=\"" + detail::fmt("%.1f", y) + "\" r=\"5\" fill=\"" +
-         detail::palette(cluster[std::size_t(i)]) + "\"/>\n";
-    s += detail::svg_text(x + 7, y - 4, ids[std::size_t(i)], 10);
+    s += "<circle cx=\"" + plot::format("%.1f", x) + "\" cy=\"" + plot::format("%.1f", y) + "\" r=\"5\" fill=\"" +
+         plot::palette(cluster[std::size_t(i)]) + "\"/>\n";
+    s += plot::text(x + 7, y - 4, ids[std::size_t(i)], 10);
   }
   for (std::size_t k = 0; k < stars.size(); ++k) {
     const double x = X(stars[k].z.x()), y = Y(stars[k].z.y());
     std::string pts;
     for (int p = 0; p < 10; ++p) {
       const double pi = 3.14159265358979323846, a = -pi / 2 + p * pi / 5, r = p % 2 ? 4.5 : 11;
-      pts += detail::fmt("%.1f", x + r * std::cos(a)) + "," + detail::fmt("%.1f", y + r * std::sin(a)) + " ";
+      pts += plot::format("%.1f", x + r * std::cos(a)) + "," + plot::format("%.1f", y + r * std::sin(a)) + " ";
     }
     s += "<polygon points=\"" + pts + "\" fill=\"gold\" stroke=\"black\"/>\n";
     // Labels stacked by star index: the best designs of different motions often nearly coincide.
-    s += detail::svg_text(x + 12, y + 14 + 13 * double(k), "best " + stars[k].label, 11, "start", "font-weight=\"bold\"");
+    s += plot::text(x + 12, y + 14 + 13 * double(k), "best " + stars[k].label, 11, "start", "font-weight=\"bold\"");
   }
   if (!strip.empty()) {
     const double cell = (W - 40) / double(strip.size());
-    s += detail::svg_text(20, MH + 20, "interpolation strip (front view of each decoded design, each scaled to fit; joints: blue torso, red neck, green shoulder, orange arm, purple wrist; small red: JOI)", 11);
+    s += plot::text(20, MH + 20, "interpolation strip (front view of each decoded design, each scaled to fit; joints: blue torso, red neck, green shoulder, orange arm, purple wrist; small red: JOI)", 11);
     for (std::size_t k = 0; k < strip.size(); ++k) {
       // Each figure scaled to its own extent: decoded designs far from the data can be several times larger.
       double reach = 1e-6;
-      for (const auto& J : strip[k].model.joints()) reach = std::max({reach, std::abs(J.anchor.y()), std::abs(J.anchor.z())});
-      for (const auto& F : strip[k].model.frames()) reach = std::max({reach, std::abs(F.pose.p.y()), std::abs(F.pose.p.z())});
+      for (const auto& J : strip[k].model.joints())
+        reach = std::max({reach, std::abs(double(J.anchor.y())), std::abs(double(J.anchor.z()))});
+      for (const auto& F : strip[k].model.frames())
+        reach = std::max({reach, std::abs(double(F.pose.p.y())), std::abs(double(F.pose.p.z()))});
       const double scale = std::min(cell * 0.45, 90.0) / reach;
       const double cx = 20 + cell * (double(k) + 0.5);
       s += stick_figure_svg(strip[k], cx, MH + 125, scale);
-      s += detail::svg_text(cx, MH + SH - 20, captions[k], 11, "middle");
+      s += plot::text(cx, MH + SH - 20, captions[k], 11, "middle");
     }
   }
   s += "</svg>\n";
   return s;
 }
 
-}  // namespace lego::pipeline
+}  // namespace lego::report

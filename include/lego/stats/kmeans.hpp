@@ -1,6 +1,5 @@
 #pragma once
-// Seeded k-means for the latent map (Fig. 4 colours the robots' codes by k = 5 clusters): k-means++
-// seeding, then Lloyd iterations until no assignment changes; the best of `restarts` runs by
+// Seeded k-means (e.g. the families of a latent map): k-means++ seeding, then Lloyd iterations until no assignment changes; the best of `restarts` runs by
 // inertia. Every draw comes from the Rng passed in, so the clustering is a function of the seed.
 #include <cstdint>
 #include <limits>
@@ -11,7 +10,7 @@
 #include "lego/core/error.hpp"
 #include "lego/core/rng.hpp"
 
-namespace lego::pipeline {
+namespace lego::stats {
 
 struct KMeansResult {
   std::vector<int> label;     // per point (column), in [0, k)
@@ -95,4 +94,4 @@ inline KMeansResult kmeans(const Eigen::MatrixXd& X, int k, Rng& rng, int restar
   return best;
 }
 
-}  // namespace lego::pipeline
+}  // namespace lego::stats

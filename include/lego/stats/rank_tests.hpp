@@ -1,71 +1,19 @@
 #pragma once
-// Summary statistics of a handful of runs (mean, sample std, quantiles) and the one-sided
-// Mann–Whitney U test that the paper's comparison over 10 seeds calls for. Conventions follow
-// numpy / scipy so a reader can check a number with one line of Python:
-//  - std is the sample standard deviation (ddof = 1; a single value has std 0, not NaN);
-//  - quantile is numpy's default 'linear' rule on the sorted values;
+// One-sided tests for comparing runs over a handful of seeds, as scipy computes them:
 //  - mann_whitney_less(x, y) is scipy.stats.mannwhitneyu(x, y, alternative='less'): U = #{x_i > y_j}
 //    + ½ #{x_i = y_j}, p = P(U ≤ u) under H0. Exact (the null distribution counted) when there are no
 //    ties, the normal approximation with tie correction and continuity correction otherwise.
+//  - sign_test_at_least(k, n) is scipy.stats.binomtest(k, n, 0.5, alternative='greater').pvalue: the
+//    chance of k or more "wins" in n paired comparisons when each is a coin flip.
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <vector>
 
 #include "lego/core/error.hpp"
+#include "lego/stats/summary.hpp"
 
-namespace lego::pipeline {
-
-// The arithmetic mean of v; throws InvalidArgument when v is empty or holds a non-finite value.
-inline double mean(const std::vector<double>& v) {
-  require(!v.empty(), "mean: no values");
-  double s = 0;
-  for (double x : v) {
-    require(std::isfinite(x), "mean: non-finite value");
-    s += x;
-  }
-  return s / double(v.size());
-}
-
-// The sample standard deviation (ddof = 1) of v; 0 for one value. Same errors as mean().
-inline double sample_std(const std::vector<double>& v) {
-  const double m = mean(v);
-  if (v.size() < 2) return 0;
-  double s = 0;
-  for (double x : v) s += (x - m) * (x - m);
-  return std::sqrt(s / double(v.size() - 1));
-}
-
-// The q-quantile (q in [0, 1]) of v by numpy's 'linear' rule; same errors as mean().
-inline double quantile(std::vector<double> v, double q) {
-  require(q >= 0 && q <= 1, "quantile: q must lie in [0, 1]");
-  mean(v);  // validates
-  std::sort(v.begin(), v.end());
-  const double h = q * double(v.size() - 1);
-  const std::size_t i = std::size_t(std::floor(h));
-  if (i + 1 >= v.size()) return v.back();
-  return v[i] + (h - double(i)) * (v[i + 1] - v[i]);
-}
-
-// Mean, spread and range of a set of run results.
-struct Summary {
-  double mean = 0, std = 0, min = 0, q25 = 0, median = 0, q75 = 0, max = 0;
-  std::size_t n = 0;
-};
-
-// The Summary of v; same errors as mean().
-inline Summary summarize(const std::vector<double>& v) {
-  Summary s;
-  s.n = v.size();
-  s.mean = mean(v);
-  s.std = sample_std(v);
-  s.min = *std::min_element(v.begin(), v.end());
-  s.max = *std::max_element(v.begin(), v.end());
-  s.q25 = quantile(v, 0.25);
-  s.median = quantile(v, 0.5);
-  s.q75 = quantile(v, 0.75);
-  return s;
-}
+namespace lego::stats {
 
 // A one-sided Mann–Whitney result: U of the first sample, the p-value, and how it was computed.
 struct MannWhitney {
@@ -142,4 +90,16 @@ inline MannWhitney mann_whitney_less(const std::vector<double>& x, const std::ve
   return r;
 }
 
-}  // namespace lego::pipeline
+// P(X ≥ k) for X ~ Binomial(n, 1/2): the one-sided sign test of k wins in n pairs. Throws
+// InvalidArgument unless 0 ≤ n ≤ 1000 (the coefficients stay exact in double far beyond the 10 seeds used).
+inline double sign_test_at_least(int k, int n) {
+  require(n >= 0 && n <= 1000, "sign_test_at_least: n must lie in [0, 1000]");
+  double p = 0, c = 1;  // c = C(n, i)
+  for (int i = 0; i <= n; ++i) {
+    if (i >= k) p += c;
+    c = c * double(n - i) / double(i + 1);
+  }
+  return p / std::pow(2.0, n);
+}
+
+}  // namespace lego::stats

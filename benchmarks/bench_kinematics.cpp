@@ -10,6 +10,9 @@
 #include <stdexcept>
 #include <vector>
 
+#include <Eigen/Core>
+#include <unsupported/Eigen/AutoDiff>
+
 #include "lego/kinematics/ik.hpp"
 #include "../tests/support/random_models.hpp"
 
@@ -83,6 +86,43 @@ void BM_FK_lego(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_FK_lego);
+
+// The same FK in float (libm's sinf / cosf instead of the vectorised double kernel).
+void BM_FK_float_lego(benchmark::State& state) {
+  const ModelTpl<float> model = humanoid().cast<float>();
+  DataTpl<float> data(model);
+  std::vector<Eigen::VectorXf> pool;
+  for (const auto& q : configuration_pool()) pool.push_back(q.cast<float>());
+  std::size_t k = 0;
+  for (auto _ : state) {
+    fk(model, data, pool[k++ & 255]);
+    benchmark::DoNotOptimize(data.frame_pose.data());
+    benchmark::ClobberMemory();
+  }
+}
+BENCHMARK(BM_FK_float_lego);
+
+// FK with Eigen::AutoDiffScalar<VectorXd> seeded with all 20 joints: every frame pose with its 20
+// derivatives (a forward-mode Jacobian; each operation allocates, so it is the generic path's cost).
+void BM_FK_AutoDiff20_lego(benchmark::State& state) {
+  using AD = Eigen::AutoDiffScalar<Eigen::VectorXd>;
+  const ModelTpl<AD> model = humanoid().cast<AD>();
+  DataTpl<AD> data(model);
+  const int n = model.num_joints();
+  std::vector<VectorX<AD>> pool;
+  for (const auto& q : configuration_pool()) {
+    VectorX<AD> x(n);
+    for (int j = 0; j < n; ++j) x[j] = AD(q[j], n, j);
+    pool.push_back(x);
+  }
+  std::size_t k = 0;
+  for (auto _ : state) {
+    fk(model, data, pool[k++ & 255]);
+    benchmark::DoNotOptimize(data.frame_pose.data());
+    benchmark::ClobberMemory();
+  }
+}
+BENCHMARK(BM_FK_AutoDiff20_lego);
 
 void BM_FK_PointJacobians6_lego(benchmark::State& state) {
   const Model& model = humanoid();

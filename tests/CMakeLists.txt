@@ -20,6 +20,7 @@ lego_add_test(test_core)
 lego_add_test(test_parallel)  # core/parallel.hpp: one deterministic parallel map, exceptions carried back
 lego_add_test(test_lie)
 lego_add_test(test_kinematics)
+lego_add_test(test_kinematics_autodiff)
 lego_add_test(test_ik)
 # nn/: finite differences; and PyTorch (tests/torch_reference.py), skipped when configuring found no
 # python3 that imports torch (LEGO_TORCH_PYTHON, top-level CMakeLists.txt).

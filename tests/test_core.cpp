@@ -2,7 +2,10 @@
 #include <boost/test/unit_test.hpp>
 
 #include <cmath>
+#include <limits>
 #include <set>
+#include <type_traits>
+#include <vector>
 
 #include "lego/core/error.hpp"
 #include "lego/core/rng.hpp"
@@ -89,6 +92,40 @@ BOOST_AUTO_TEST_CASE(scalar_traits_scale_with_precision) {
   BOOST_TEST(lego::ScalarTraits<float>::small_angle() > lego::ScalarTraits<double>::small_angle());
   BOOST_TEST(lego::ScalarTraits<double>::dummy_precision() < 1e-12);
   BOOST_TEST(std::abs(lego::deg2rad(180.0) - lego::ScalarTraits<double>::pi()) < 1e-15);
+}
+
+BOOST_AUTO_TEST_CASE(scalar_traits_of_builtin_types_are_constant_expressions) {
+  static_assert(lego::ScalarTraits<double>::epsilon() == std::numeric_limits<double>::epsilon());
+  static_assert(lego::ScalarTraits<float>::infinity() == std::numeric_limits<float>::infinity());
+  static_assert(lego::ScalarTraits<float>::pi() == 3.14159265358979323846f);
+  static_assert(lego::deg2rad(180.0) == lego::ScalarTraits<double>::pi());
+  BOOST_TEST(lego::ScalarTraits<double>::small_angle() == std::sqrt(std::sqrt(std::numeric_limits<double>::epsilon())));
+  BOOST_TEST(lego::ScalarTraits<float>::dummy_precision() == 1e3f * std::numeric_limits<float>::epsilon());
+  BOOST_TEST(lego::ScalarTraits<double>::solver_precision() == std::sqrt(std::numeric_limits<double>::epsilon()) * 1e-2);
+  // value_of / is_finite / is_nan are the identity and std::isfinite / std::isnan for built-in types.
+  static_assert(lego::value_of(2.5) == 2.5 && std::is_same_v<lego::real_t<float>, float>);
+  BOOST_TEST(lego::is_finite(1.0f));
+  BOOST_TEST(!lego::is_finite(std::numeric_limits<double>::infinity()));
+  BOOST_TEST(!lego::is_finite(std::nan("")));
+  BOOST_TEST(lego::is_nan(std::nanf("")));
+  BOOST_TEST(!lego::is_nan(0.0));
+}
+
+BOOST_AUTO_TEST_CASE(sincos_of_other_scalars_is_their_own) {
+  // float takes std::sin / std::cos of float, element by element in sincos_n too.
+  Rng rng(8);
+  std::vector<float> x;
+  for (int i = 0; i < 500; ++i) x.push_back(float(rng.uniform(-10, 10)));
+  std::vector<float> s(x.size()), c(x.size());
+  lego::detail::sincos_n(x.data(), s.data(), c.data(), int(x.size()));
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    float si, ci;
+    lego::sincos(x[i], si, ci);
+    BOOST_TEST_REQUIRE(si == std::sin(x[i]));
+    BOOST_TEST_REQUIRE(ci == std::cos(x[i]));
+    BOOST_TEST_REQUIRE(s[i] == si);
+    BOOST_TEST_REQUIRE(c[i] == ci);
+  }
 }
 
 BOOST_AUTO_TEST_CASE(sincos_within_two_ulp_of_libm) {

@@ -116,19 +116,21 @@ BOOST_AUTO_TEST_CASE(jacobians_against_finite_differences) {
   }
 }
 
-BOOST_AUTO_TEST_CASE(no_allocation_after_data_is_built) {
-  Rng rng(13);
-  const Model model = lego::testing::humanoid_upper_body();
-  Data data(model);
-  Eigen::VectorXd q = Eigen::VectorXd::Zero(model.num_joints());
-  Matrix3X<double> J(3, model.num_joints());
-  Matrix6X<double> Js(6, model.num_joints());
+using Scalars = boost::mpl::list<float, double>;
+
+BOOST_AUTO_TEST_CASE_TEMPLATE(no_allocation_after_data_is_built, S, Scalars) {
+  const ModelTpl<S> model = lego::testing::humanoid_upper_body().cast<S>();
+  DataTpl<S> data(model);
+  VectorX<S> q = VectorX<S>::Zero(model.num_joints());
+  Matrix3X<S> J(3, model.num_joints());
+  Matrix6X<S> Js(6, model.num_joints());
   lego::testing::AllocationCounter counter;
   for (int k = 0; k < 100; ++k) {
-    q[k % q.size()] = 0.01 * k;
+    q[k % q.size()] = S(0.01) * S(k);
     fk(model, data, q);
     for (int f = 0; f < model.num_frames(); ++f) frame_point_jacobian(model, data, f, J);
     space_jacobian(model, data, Js);
+    frame_space_jacobian(model, data, k % model.num_frames(), Js);
   }
   BOOST_TEST(counter.count() == 0);
 }

@@ -3,7 +3,9 @@
 // and a libm call pair costs more than the rest of a joint's update. Within 2 ulp of libm for
 // |x| < 1e5, and within |x| · 5e-32 absolute near the zeros (Cody–Waite reduction by π/2 in three
 // parts, fdlibm's kernel polynomials on [-π/4, π/4]); larger or non-finite arguments go to libm.
+// Other scalars (float, autodiff) take their own sin and cos, found by argument-dependent lookup.
 #include <cmath>
+#include <type_traits>
 
 namespace lego {
 
@@ -53,13 +55,26 @@ inline void sincos_n(const double* x, double* s, double* c, int n) {
 }
 }  // namespace detail
 
-// s = sin(x), c = cos(x).
+// s = sin(x), c = cos(x); the inline kernel for double, the scalar's own sin and cos otherwise.
 template <class Scalar>
-inline void sincos(Scalar x, Scalar& s, Scalar& c) {
-  double sd, cd;
-  detail::sincos_double(double(x), sd, cd);
-  s = Scalar(sd);
-  c = Scalar(cd);
+inline void sincos(const Scalar& x, Scalar& s, Scalar& c) {
+  if constexpr (std::is_same_v<Scalar, double>) {
+    detail::sincos_double(x, s, c);
+  } else {
+    using std::cos;
+    using std::sin;
+    s = sin(x);
+    c = cos(x);
+  }
 }
+
+namespace detail {
+// sincos_n for any other scalar: one sincos() per element (the double overload above is the
+// vectorised one, and overload resolution prefers it for double).
+template <class Scalar>
+inline void sincos_n(const Scalar* x, Scalar* s, Scalar* c, int n) {
+  for (int i = 0; i < n; ++i) lego::sincos(x[i], s[i], c[i]);
+}
+}  // namespace detail
 
 }  // namespace lego

@@ -1,8 +1,11 @@
 #pragma once
 // Forward kinematics over a screw tree (product of exponentials) and its Jacobians.
-// None of these allocate: every output lives in Data or in the caller's matrix.
+// None of these allocate (for float and double): every output lives in Data or in the caller's matrix.
+// Every function checks that data was made for model and that indices and output sizes fit, and
+// throws lego::InvalidArgument otherwise.
 #include <cmath>
 #include <limits>
+#include <string>
 
 #include "lego/core/sincos.hpp"
 #include "lego/kinematics/data.hpp"
@@ -13,7 +16,7 @@ namespace detail {
 // Rotation about the unit axis u by the angle whose sine and cosine are s and c:
 // c I + s [u] + (1 - c) u uᵀ.
 template <class S>
-Matrix3<S> rotation_about(const Vector3<S>& u, S s, S c) {
+Matrix3<S> rotation_about(const Vector3<S>& u, const S& s, const S& c) {
   const S k = S(1) - c;
   Matrix3<S> R;
   R << c + k * u.x() * u.x(), k * u.x() * u.y() - s * u.z(), k * u.x() * u.z() + s * u.y(),
@@ -22,45 +25,90 @@ Matrix3<S> rotation_about(const Vector3<S>& u, S s, S c) {
   return R;
 }
 
+[[noreturn]] [[gnu::cold, gnu::noinline]] inline void throw_configuration_size(const char* who, long given, int expected) {
+  throw InvalidArgument(std::string(who) + ": configuration has " + std::to_string(given) + " entries, but the model has " +
+                        std::to_string(expected) + " joints");
+}
+[[noreturn]] [[gnu::cold, gnu::noinline]] inline void throw_configuration_not_finite(const char* who) {
+  throw InvalidArgument(std::string(who) + ": configuration is not finite (an entry is NaN or infinite)");
+}
+
+// Throws InvalidArgument, naming `who`, unless q has one finite entry per joint.
 template <class S, class D>
-void check_configuration(const ModelTpl<S>& model, const Eigen::MatrixBase<D>& q) {
-  if (q.size() != model.num_joints()) throw InvalidArgument("kinematics: configuration size differs from the model's joint count");
-  if (!q.allFinite()) throw InvalidArgument("kinematics: configuration is not finite");
+void check_configuration(const ModelTpl<S>& model, const Eigen::MatrixBase<D>& q, const char* who) {
+  if (q.size() != model.num_joints()) throw_configuration_size(who, long(q.size()), model.num_joints());
+  if (!q.allFinite()) throw_configuration_not_finite(who);
+}
+
+// point_jacobian without the checks, for callers that made them.
+template <class S, class D>
+void point_jacobian_unchecked(const ModelTpl<S>& model, const DataTpl<S>& data, int joint, const Vector3<S>& p,
+                              Eigen::MatrixBase<D>& J) {
+  J.setZero();
+  if (joint < 0) return;
+  const auto [first, last] = model.path(joint);
+  for (const int* it = first; it != last; ++it) {
+    const int j = *it;
+    if (model.joint(j).type == JointType::revolute)
+      J.col(j) = data.axis.col(j).cross(p - data.anchor.col(j));
+    else
+      J.col(j) = data.axis.col(j);
+  }
+}
+
+// space_jacobian without the checks.
+template <class S, class D>
+void space_jacobian_unchecked(const ModelTpl<S>& model, const DataTpl<S>& data, Eigen::MatrixBase<D>& J) {
+  for (int j = 0; j < model.num_joints(); ++j) {
+    if (model.joint(j).type == JointType::revolute) {
+      J.col(j).template head<3>() = data.axis.col(j);
+      J.col(j).template tail<3>() = -data.axis.col(j).cross(data.anchor.col(j));
+    } else {
+      J.col(j).template head<3>().setZero();
+      J.col(j).template tail<3>() = data.axis.col(j);
+    }
+  }
 }
 }  // namespace detail
 
 // World motion of every joint's body, world axes and anchors, and frame poses at configuration q.
-// Throws InvalidArgument if q has the wrong size or a non-finite entry.
+// Throws InvalidArgument if data was made for another model, or q has the wrong size or a
+// non-finite entry.
 template <class S, class D>
 void fk(const ModelTpl<S>& model, DataTpl<S>& data, const Eigen::MatrixBase<D>& q) {
   const auto& screws = model.screws();
   const int n = model.num_joints();
-  if (q.size() != n) throw InvalidArgument("kinematics: configuration size differs from the model's joint count");
-  // check_configuration's finiteness test, fused into the pass that forms θ.
+  detail::check_data(model, data, "fk");
+  if (q.size() != n) detail::throw_configuration_size("fk", long(q.size()), n);
+  auto& scratch = data.scratch;
+  // check_configuration's finiteness test, fused into the pass that forms θ (a vectorised compare
+  // for double; value_of looks through an autodiff scalar to its value).
   int non_finite = 0;
   for (int j = 0; j < n; ++j) {
-    non_finite += !(std::abs(q[j]) <= std::numeric_limits<typename D::Scalar>::max());
-    data.theta[j] = double(S(q[j]) - screws[j].reference);
+    non_finite += !(std::abs(value_of(q[j])) <= std::numeric_limits<real_t<typename D::Scalar>>::max());
+    operand_t<S, S> reference = screws[j].reference;
+    scratch.theta[j] = S(q[j]) - reference;
   }
-  if (non_finite) throw InvalidArgument("kinematics: configuration is not finite");
-  lego::detail::sincos_n(data.theta.data(), data.sin_theta.data(), data.cos_theta.data(), n);
+  if (non_finite) detail::throw_configuration_not_finite("fk");
+  // The vectorised kernel for double, the scalar's own sin and cos otherwise (core/sincos.hpp).
+  lego::detail::sincos_n(scratch.theta.data(), scratch.sin_theta.data(), scratch.cos_theta.data(), n);
   using Motion = detail::PaddedMotion<S>;
   using Column = typename Motion::Column;
-  auto& motion = data.padded_motion;
+  auto& motion = scratch.padded_motion;
   for (const int j : model.level_order()) {
-    const detail::ScrewConstants<S>& J = screws[std::size_t(j)];
+    operand_t<S, detail::ScrewConstants<S>> J = screws[std::size_t(j)];
     // g_j = g_parent · exp([S_j] θ) with S_j the joint's reference screw, exp = (E, t). (Composing on
     // the left with the current world screw instead is equal in exact arithmetic, but feeds each
     // rotation's rounding back into the next axis and doubles the error per joint.)
     Matrix3<S> E;
     Vector3<S> t;
     if (J.type == JointType::revolute) {
-      const S s = S(data.sin_theta[j]), c = S(data.cos_theta[j]);
+      const S s = scratch.sin_theta[j], c = scratch.cos_theta[j];
       E = detail::rotation_about(J.axis, s, c);
       t = -s * J.u - (S(1) - c) * J.w;
     } else {
       E.setIdentity();
-      t = S(data.theta[j]) * J.axis;
+      t = scratch.theta[j] * J.axis;
     }
     Motion& g = motion[std::size_t(j)];
     if (J.parent < 0) {
@@ -82,67 +130,71 @@ void fk(const ModelTpl<S>& model, DataTpl<S>& data, const Eigen::MatrixBase<D>& 
       data.anchor.col(j) = anchor.template head<3>();
     }
   }
-  for (int f = 0; f < model.num_frames(); ++f) {
-    const FrameTpl<S>& F = model.frame(f);
-    SE3Tpl<S>& out = data.frame_pose[std::size_t(f)];
+  // By iterator, not up to num_frames(): that bound would be the entry check's, held in a register
+  // through the joint loop (a spill per joint).
+  SE3Tpl<S>* pose = data.frame_pose.data();
+  for (const FrameTpl<S>& F : model.frames()) {
+    SE3Tpl<S>& out = *pose++;
     if (F.joint < 0) {
       out = F.pose;
       continue;
     }
     const Motion& G = motion[std::size_t(F.joint)];
-    const Matrix3<S>& R = F.pose.R;
+    operand_t<S, SE3Tpl<S>> F_pose = F.pose;
+    const Matrix3<S>& R = F_pose.R;
     out.R.col(0) = G.rotate(R(0, 0), R(1, 0), R(2, 0)).template head<3>();
     out.R.col(1) = G.rotate(R(0, 1), R(1, 1), R(2, 1)).template head<3>();
     out.R.col(2) = G.rotate(R(0, 2), R(1, 2), R(2, 2)).template head<3>();
-    out.p = G.apply(F.pose.p.x(), F.pose.p.y(), F.pose.p.z()).template head<3>();
+    out.p = G.apply(F_pose.p.x(), F_pose.p.y(), F_pose.p.z()).template head<3>();
   }
 }
 
 // ∂p/∂q (3 × n) of the world point p carried by joint `joint` (-1 = base), after fk().
-// Columns of joints that do not move it are zero.
+// Columns of joints that do not move it are zero. Throws InvalidArgument if data was made for another
+// model, joint is not in [-1, n) or J_out is not 3 × n.
 template <class S, class D>
 void point_jacobian(const ModelTpl<S>& model, const DataTpl<S>& data, int joint, const Vector3<S>& p,
                     const Eigen::MatrixBase<D>& J_out) {
   auto& J = const_cast<Eigen::MatrixBase<D>&>(J_out);
-  J.setZero();
-  if (joint < 0) return;
-  const auto [first, last] = model.path(joint);
-  for (const int* it = first; it != last; ++it) {
-    const int j = *it;
-    if (model.joint(j).type == JointType::revolute)
-      J.col(j) = data.axis.col(j).cross(p - data.anchor.col(j));
-    else
-      J.col(j) = data.axis.col(j);
-  }
+  detail::check_data(model, data, "point_jacobian");
+  if (joint < -1 || joint >= model.num_joints())
+    detail::throw_bad_index("point_jacobian", "joint index (-1 = the base)", joint, -1, model.num_joints());
+  detail::check_jacobian_size(model, J, 3, "point_jacobian");
+  detail::point_jacobian_unchecked(model, data, joint, p, J);
 }
 
-// ∂p/∂q (3 × n) of the origin of frame f, after fk().
+// ∂p/∂q (3 × n) of the origin of frame f, after fk(). Throws InvalidArgument if data was made for
+// another model, f is not a frame index or J_out is not 3 × n.
 template <class S, class D>
 void frame_point_jacobian(const ModelTpl<S>& model, const DataTpl<S>& data, int f, const Eigen::MatrixBase<D>& J_out) {
-  point_jacobian(model, data, model.frame(f).joint, data.frame_pose[f].p, J_out);
+  auto& J = const_cast<Eigen::MatrixBase<D>&>(J_out);
+  detail::check_data(model, data, "frame_point_jacobian");
+  detail::check_frame_index(model, f, "frame_point_jacobian");
+  detail::check_jacobian_size(model, J, 3, "frame_point_jacobian");
+  detail::point_jacobian_unchecked(model, data, model.frame(f).joint, data.frame_pose[std::size_t(f)].p, J);
 }
 
 // Space Jacobian (6 × n): column j is joint j's current unit twist [ω; v] in the world frame,
 // so the world twist of the body joint k carries is the sum of the columns on k's path times q̇.
+// Throws InvalidArgument if data was made for another model or J_out is not 6 × n.
 template <class S, class D>
 void space_jacobian(const ModelTpl<S>& model, const DataTpl<S>& data, const Eigen::MatrixBase<D>& J_out) {
   auto& J = const_cast<Eigen::MatrixBase<D>&>(J_out);
-  for (int j = 0; j < model.num_joints(); ++j) {
-    if (model.joint(j).type == JointType::revolute) {
-      J.col(j).template head<3>() = data.axis.col(j);
-      J.col(j).template tail<3>() = -data.axis.col(j).cross(data.anchor.col(j));
-    } else {
-      J.col(j).template head<3>().setZero();
-      J.col(j).template tail<3>() = data.axis.col(j);
-    }
-  }
+  detail::check_data(model, data, "space_jacobian");
+  detail::check_jacobian_size(model, J, 6, "space_jacobian");
+  detail::space_jacobian_unchecked(model, data, J);
 }
 
-// Space Jacobian of frame f (6 × n): space_jacobian() with the columns of joints that do not move f zeroed.
+// Space Jacobian of frame f (6 × n): space_jacobian() with the columns of joints that do not move f
+// zeroed. Throws InvalidArgument if data was made for another model, f is not a frame index or J_out
+// is not 6 × n.
 template <class S, class D>
 void frame_space_jacobian(const ModelTpl<S>& model, const DataTpl<S>& data, int f, const Eigen::MatrixBase<D>& J_out) {
   auto& J = const_cast<Eigen::MatrixBase<D>&>(J_out);
-  space_jacobian(model, data, J);
+  detail::check_data(model, data, "frame_space_jacobian");
+  detail::check_frame_index(model, f, "frame_space_jacobian");
+  detail::check_jacobian_size(model, J, 6, "frame_space_jacobian");
+  detail::space_jacobian_unchecked(model, data, J);
   const int carrier = model.frame(f).joint;
   for (int j = 0; j < model.num_joints(); ++j)
     if (carrier < 0 || !model.supports(j, carrier)) J.col(j).setZero();

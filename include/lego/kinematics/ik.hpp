@@ -9,6 +9,10 @@
 // step that lowers the cost, larger after one that does not). The best iterate is returned.
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
+#include <initializer_list>
+#include <iterator>
+#include <type_traits>
 #include <vector>
 
 #include "lego/kinematics/fk.hpp"
@@ -53,29 +57,89 @@ struct IkResultTpl {
   Scalar cost = 0;       // Σ wᵢ |eᵢ|² / 2 at the returned configuration
 };
 
+// The IK objective of a set of targets at one configuration.
+template <class Scalar>
+struct IkCostTpl {
+  Scalar cost = 0;       // Σ wᵢ |eᵢ|² / 2, eᵢ = targetᵢ − pᵢ
+  Scalar max_error = 0;  // maxᵢ |eᵢ| (0 without targets)
+};
+
 namespace detail {
 
-// Cost and gradient terms of the targets after fk(); returns (cost, max distance).
+// Whether std::data(T) points to const IkTargetTpl<S> and std::size(T) exists (std::vector, std::array,
+// C arrays, spans of targets).
+template <class T, class S, class = void>
+struct is_target_range : std::false_type {};
+template <class T, class S>
+struct is_target_range<T, S, std::void_t<decltype(std::data(std::declval<const T&>())), decltype(std::size(std::declval<const T&>()))>>
+    : std::is_convertible<decltype(std::data(std::declval<const T&>())), const IkTargetTpl<S>*> {};
+
+// ik_cost without the checks, after fk().
 template <class S>
-std::pair<S, S> ik_cost(const DataTpl<S>& data, const IkTargetTpl<S>* targets, int num_targets) {
-  S cost = 0, max_error = 0;
-  for (int i = 0; i < num_targets; ++i) {
-    const S d = (targets[i].position - data.frame_pose[targets[i].frame].p).norm();
-    cost += targets[i].weight * d * d / S(2);
-    max_error = std::max(max_error, d);
+IkCostTpl<S> ik_cost_unchecked(const DataTpl<S>& data, const IkTargetTpl<S>* targets, std::size_t count) {
+  using std::sqrt;
+  IkCostTpl<S> r;
+  for (std::size_t i = 0; i < count; ++i) {
+    operand_t<S, IkTargetTpl<S>> t = targets[i];
+    const S d2 = (t.position - data.frame_pose[std::size_t(t.frame)].p).squaredNorm();
+    const S d = sqrt(d2);
+    // d·d keeps the built-in types' rounding as it always was (the dataset's A-poses come from ik);
+    // other scalars take |e|², whose derivative exists at e = 0. Named before the sum: Eigen's
+    // AutoDiffScalar cannot add an expression of constants only (a target on the base) to others.
+    const S term = std::is_floating_point_v<S> ? S(t.weight * d * d / S(2)) : S(t.weight * d2 / S(2));
+    r.cost += term;
+    if (d > r.max_error) r.max_error = d;
   }
-  return {cost, max_error};
+  return r;
 }
 
+// Throws InvalidArgument, naming `who`, unless every target names a frame of model and has a finite
+// position and a finite weight >= 0.
 template <class S>
-void ik_normal_equations(const ModelTpl<S>& model, DataTpl<S>& data, const IkTargetTpl<S>* targets, int num_targets) {
-  auto& w = data.ik;
+void check_targets(const ModelTpl<S>& model, const IkTargetTpl<S>* targets, std::size_t count, const char* who) {
+  if (count > 0 && targets == nullptr) throw InvalidArgument(std::string(who) + ": targets is null but count is " + std::to_string(count));
+  for (std::size_t i = 0; i < count; ++i) {
+    const IkTargetTpl<S>& t = targets[i];
+    if (t.frame < 0 || t.frame >= model.num_frames())
+      throw InvalidArgument(std::string(who) + ": target " + std::to_string(i) + " has frame index " + std::to_string(t.frame) +
+                            ", out of range [0, " + std::to_string(model.num_frames()) + ")");
+    if (!t.position.allFinite()) throw InvalidArgument(std::string(who) + ": target " + std::to_string(i) + " has a non-finite position");
+    if (!lego::is_finite(t.weight) || t.weight < S(0))
+      throw InvalidArgument(std::string(who) + ": target " + std::to_string(i) + " has weight " +
+                            std::to_string(double(lego::value_of(t.weight))) + "; a weight must be finite and >= 0");
+  }
+}
+
+}  // namespace detail
+
+// Σ wᵢ |targetᵢ − pᵢ|² / 2 and maxᵢ |targetᵢ − pᵢ| of the `count` targets from `targets`, with pᵢ the
+// origin of target i's frame at the configuration fk() last evaluated in data (the objective ik
+// lowers). Throws InvalidArgument if data was made for another model or a target is invalid (as ik).
+template <class S>
+IkCostTpl<S> ik_cost(const ModelTpl<S>& model, const DataTpl<S>& data, const IkTargetTpl<S>* targets, std::size_t count) {
+  detail::check_data(model, data, "ik_cost");
+  detail::check_targets(model, targets, count, "ik_cost");
+  return detail::ik_cost_unchecked(data, targets, count);
+}
+
+// ik_cost of a contiguous range of targets (std::vector, std::array, C array).
+template <class S, class Targets, std::enable_if_t<detail::is_target_range<Targets, S>::value, int> = 0>
+IkCostTpl<S> ik_cost(const ModelTpl<S>& model, const DataTpl<S>& data, const Targets& targets) {
+  return ik_cost(model, data, static_cast<const IkTargetTpl<S>*>(std::data(targets)), std::size_t(std::size(targets)));
+}
+
+namespace detail {
+
+template <class S>
+void ik_normal_equations(const ModelTpl<S>& model, DataTpl<S>& data, const IkTargetTpl<S>* targets, std::size_t count) {
+  auto& w = data.scratch.ik;
   w.H.setZero();
   w.g.setZero();
-  for (int i = 0; i < num_targets; ++i) {
-    const IkTargetTpl<S>& t = targets[i];
-    frame_point_jacobian(model, data, t.frame, w.J);
-    const Vector3<S> e = t.position - data.frame_pose[t.frame].p;
+  for (std::size_t i = 0; i < count; ++i) {
+    operand_t<S, IkTargetTpl<S>> t = targets[i];
+    const std::size_t f = std::size_t(t.frame);
+    point_jacobian_unchecked(model, data, model.frame(t.frame).joint, data.frame_pose[f].p, w.J);
+    const Vector3<S> e = t.position - data.frame_pose[f].p;
     // Only the target's path has non-zero columns: accumulate over it.
     const int carrier = model.frame(t.frame).joint;
     if (carrier < 0) continue;
@@ -97,7 +161,8 @@ bool cholesky_in_place(MatrixX<S>& A) {
   for (Eigen::Index k = 0; k < n; ++k) {
     const S d = A(k, k);
     if (!(d > S(0))) return false;
-    const S root = std::sqrt(d), inverse = S(1) / root;
+    using std::sqrt;
+    const S root = sqrt(d), inverse = S(1) / root;
     A(k, k) = root;
     S* const column_k = &A(0, k);
     for (Eigen::Index i = k + 1; i < n; ++i) column_k[i] *= inverse;
@@ -134,7 +199,7 @@ void cholesky_solve_in_place(const MatrixX<S>& L, VectorX<S>& b) {
 // released and the loop goes on. Passes are bounded (2n + 2), so it cannot cycle for ever; the step is
 // always feasible. Returns false if a solve failed.
 template <class S>
-bool ik_constrained_step(const ModelTpl<S>& model, typename DataTpl<S>::IkScratch& w, S lambda2) {
+bool ik_constrained_step(const ModelTpl<S>& model, IkScratch<S>& w, S lambda2) {
   const int n = model.num_joints();
   const S slack = ScalarTraits<S>::dummy_precision();
   for (int j = 0; j < n; ++j) {
@@ -192,14 +257,14 @@ bool ik_constrained_step(const ModelTpl<S>& model, typename DataTpl<S>::IkScratc
   // clamped here).
   for (int j = 0; j < n; ++j) {
     const JointTpl<S>& J = model.joint(j);
-    if (J.limited) w.dq[j] = std::clamp(w.q[j] + w.dq[j], J.lower, J.upper) - w.q[j];
+    if (J.limited) w.dq[j] = std::clamp(S(w.q[j] + w.dq[j]), J.lower, J.upper) - w.q[j];
   }
   return true;
 }
 
 // Whether some limited joint sits at a limit while the cost gradient pushes it outwards.
 template <class S>
-bool ik_blocked_by_limits(const ModelTpl<S>& model, const typename DataTpl<S>::IkScratch& w) {
+bool ik_blocked_by_limits(const ModelTpl<S>& model, const IkScratch<S>& w) {
   const S slack = ScalarTraits<S>::dummy_precision();
   for (int j = 0; j < model.num_joints(); ++j) {
     const JointTpl<S>& J = model.joint(j);
@@ -212,22 +277,19 @@ bool ik_blocked_by_limits(const ModelTpl<S>& model, const typename DataTpl<S>::I
 
 }  // namespace detail
 
-// Moves q (warm start, clamped into the limits first) towards the targets and leaves the best iterate
-// in q, with fk() evaluated there in data. Never produces a non-finite q. Throws InvalidArgument on a
-// wrong-sized or non-finite q, a bad frame index, or a non-finite target or weight.
+// Moves q (warm start, clamped into the limits first) towards the `count` targets from `targets` and
+// leaves the best iterate in q, with fk() evaluated there in data. Never produces a non-finite q.
+// Throws InvalidArgument if data was made for another model, q has the wrong size or a non-finite
+// entry, or a target has a bad frame index, a non-finite position or a non-finite or negative weight.
 template <class S, class D>
-IkResultTpl<S> ik(const ModelTpl<S>& model, DataTpl<S>& data, const std::vector<IkTargetTpl<S>>& targets,
+IkResultTpl<S> ik(const ModelTpl<S>& model, DataTpl<S>& data, const IkTargetTpl<S>* targets, std::size_t count,
                   const Eigen::MatrixBase<D>& q_inout, const IkOptionsTpl<S>& options = {}) {
   auto& q_out = const_cast<Eigen::MatrixBase<D>&>(q_inout);
-  detail::check_configuration(model, q_out);
-  for (const IkTargetTpl<S>& t : targets) {
-    if (t.frame < 0 || t.frame >= model.num_frames()) throw InvalidArgument("ik: target frame index out of range");
-    if (!t.position.allFinite() || !std::isfinite(t.weight) || t.weight < S(0))
-      throw InvalidArgument("ik: target position and weight must be finite, weight >= 0");
-  }
+  detail::check_data(model, data, "ik");
+  detail::check_configuration(model, q_out, "ik");
+  detail::check_targets(model, targets, count, "ik");
   const int n = model.num_joints();
-  const int m = int(targets.size());
-  auto& w = data.ik;
+  auto& w = data.scratch.ik;
   for (int j = 0; j < n; ++j) {
     const JointTpl<S>& J = model.joint(j);
     w.q[j] = J.limited ? std::clamp(S(q_out[j]), J.lower, J.upper) : S(q_out[j]);
@@ -235,15 +297,15 @@ IkResultTpl<S> ik(const ModelTpl<S>& model, DataTpl<S>& data, const std::vector<
 
   IkResultTpl<S> result;
   fk(model, data, w.q);
-  auto [cost, max_error] = detail::ik_cost(data, targets.data(), m);
+  auto [cost, max_error] = detail::ik_cost_unchecked(data, targets, count);
   S lambda2 = std::clamp(options.damping, options.min_damping, options.max_damping);
   bool need_equations = true;
   result.status = IkStatus::max_iterations;
   int it = 0;
   for (; it < options.max_iterations && max_error > options.tolerance; ++it) {
-    if (need_equations) detail::ik_normal_equations(model, data, targets.data(), m);
+    if (need_equations) detail::ik_normal_equations(model, data, targets, count);
     if (!detail::ik_constrained_step(model, w, lambda2)) {
-      lambda2 = std::min(lambda2 * S(10), options.max_damping);
+      lambda2 = std::min(S(lambda2 * S(10)), options.max_damping);
       need_equations = false;
       continue;
     }
@@ -256,22 +318,22 @@ IkResultTpl<S> ik(const ModelTpl<S>& model, DataTpl<S>& data, const std::vector<
     }
     w.q_trial = w.q + w.dq;
     fk(model, data, w.q_trial);
-    const auto [trial_cost, trial_error] = detail::ik_cost(data, targets.data(), m);
+    const auto [trial_cost, trial_error] = detail::ik_cost_unchecked(data, targets, count);
     if (trial_cost < cost) {
       const bool tiny = cost - trial_cost <= options.min_relative_improvement * cost;
       w.q = w.q_trial;
       cost = trial_cost;
       max_error = trial_error;
-      lambda2 = std::max(lambda2 / S(3), options.min_damping);
+      lambda2 = std::max(S(lambda2 / S(3)), options.min_damping);
       need_equations = true;
       if (tiny && max_error > options.tolerance) {
-        detail::ik_normal_equations(model, data, targets.data(), m);
+        detail::ik_normal_equations(model, data, targets, count);
         result.status = detail::ik_blocked_by_limits(model, w) ? IkStatus::stalled_at_limits : IkStatus::unreachable;
         ++it;
         break;
       }
     } else {
-      lambda2 = std::min(lambda2 * S(4), options.max_damping);
+      lambda2 = std::min(S(lambda2 * S(4)), options.max_damping);
       need_equations = false;
       if (lambda2 >= options.max_damping) {
         result.status = detail::ik_blocked_by_limits(model, w) ? IkStatus::stalled_at_limits : IkStatus::unreachable;
@@ -289,8 +351,25 @@ IkResultTpl<S> ik(const ModelTpl<S>& model, DataTpl<S>& data, const std::vector<
   return result;
 }
 
+// ik over a contiguous range of targets: std::vector, std::array, a C array (anything whose
+// std::data is a const IkTargetTpl<S>*).
+template <class S, class Targets, class D, std::enable_if_t<detail::is_target_range<Targets, S>::value, int> = 0>
+IkResultTpl<S> ik(const ModelTpl<S>& model, DataTpl<S>& data, const Targets& targets, const Eigen::MatrixBase<D>& q_inout,
+                  const IkOptionsTpl<S>& options = {}) {
+  return ik(model, data, static_cast<const IkTargetTpl<S>*>(std::data(targets)), std::size_t(std::size(targets)), q_inout,
+            options);
+}
+
+// ik over a braced list of targets, e.g. ik(model, data, {{frame, position, weight}}, q).
+template <class S, class D>
+IkResultTpl<S> ik(const ModelTpl<S>& model, DataTpl<S>& data, std::initializer_list<IkTargetTpl<S>> targets,
+                  const Eigen::MatrixBase<D>& q_inout, const IkOptionsTpl<S>& options = {}) {
+  return ik(model, data, targets.begin(), targets.size(), q_inout, options);
+}
+
 using IkTarget = IkTargetTpl<double>;
 using IkOptions = IkOptionsTpl<double>;
 using IkResult = IkResultTpl<double>;
+using IkCost = IkCostTpl<double>;
 
 }  // namespace lego::kinematics

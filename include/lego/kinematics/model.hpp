@@ -65,21 +65,22 @@ class ModelTpl {
   // an axis of zero length is an error), every number is finite, lower ≤ upper on limited joints,
   // frames refer to existing joints. Throws InvalidArgument naming the offending joint or frame.
   ModelTpl(std::vector<Joint> joints, std::vector<Frame> frames = {})
-      : joints_(std::move(joints)), frames_(std::move(frames)) {
-    const int n = int(joints_.size());
+      : joints_(std::move(joints)), frames_(std::move(frames)),
+        num_joints_(int(joints_.size())), num_frames_(int(frames_.size())) {
+    const int n = num_joints_;
     path_offset_.assign(1, 0);
     for (int j = 0; j < n; ++j) {
       Joint& J = joints_[j];
       const std::string who = "joint '" + J.name + "'";
       if (J.parent < -1 || J.parent >= j)
         throw InvalidArgument(who + ": parent index must be -1 or an earlier joint");
-      if (!J.axis.allFinite() || !J.anchor.allFinite() || !std::isfinite(J.reference))
+      if (!J.axis.allFinite() || !J.anchor.allFinite() || !lego::is_finite(J.reference))
         throw InvalidArgument(who + ": axis, anchor and reference must be finite");
       const Scalar norm = J.axis.norm();
       if (!(norm > ScalarTraits<Scalar>::dummy_precision()))
         throw InvalidArgument(who + ": axis has zero length");
       J.axis /= norm;
-      if (J.limited && (std::isnan(J.lower) || std::isnan(J.upper) || J.lower > J.upper))
+      if (J.limited && (lego::is_nan(J.lower) || lego::is_nan(J.upper) || J.lower > J.upper))
         throw InvalidArgument(who + ": limits must satisfy lower <= upper");
       // Path from the base: the parent's path, then j.
       if (J.parent >= 0)
@@ -106,8 +107,8 @@ class ModelTpl {
     }
   }
 
-  int num_joints() const { return int(joints_.size()); }
-  int num_frames() const { return int(frames_.size()); }
+  int num_joints() const { return num_joints_; }
+  int num_frames() const { return num_frames_; }
   const Joint& joint(int j) const { return joints_[j]; }
   const Frame& frame(int f) const { return frames_[f]; }
   const std::vector<Joint>& joints() const { return joints_; }
@@ -162,6 +163,8 @@ class ModelTpl {
   std::vector<Frame> frames_;
   std::vector<int> path_, path_offset_{0}, level_order_;
   std::vector<detail::ScrewConstants<Scalar>> screws_;
+  // The sizes, kept (not recomputed from the vectors) as the cheap operands of every call's checks.
+  int num_joints_ = 0, num_frames_ = 0;
 };
 
 using Joint = JointTpl<double>;

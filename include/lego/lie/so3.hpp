@@ -1,6 +1,8 @@
 #pragma once
 // SO(3): hat/vee, exponential (Rodrigues) and logarithm, with their right Jacobians.
 // Jacobian convention (as manif): exp(ω + δ) ≈ exp(ω) exp(J_r(ω) δ).
+// Generic in the scalar: sqrt, sin, cos and atan2 are called unqualified (after `using std::...`), so
+// an autodiff scalar's own overloads are found by argument-dependent lookup.
 #include <algorithm>
 #include <cmath>
 
@@ -35,14 +37,20 @@ namespace detail {
 template <class S>
 struct ExpCoefficients {
   S a, b, c;  // sinθ/θ, (1-cosθ)/θ², (θ-sinθ)/θ³
-  explicit ExpCoefficients(S theta2) {
-    const S theta = std::sqrt(theta2);
+  explicit ExpCoefficients(const S& theta2) {
+    using std::cos;
+    using std::sin;
+    using std::sqrt;
+    const S theta = sqrt(theta2);
     if (theta < ScalarTraits<S>::small_angle()) {
+      // 1/6 named: written inline, with Eigen's AutoDiffScalar it is a derivative expression of size 0
+      // that cannot be added to θ²'s (a named constant's derivative vector can be resized).
+      const S sixth = S(1) / S(6);
       a = S(1) - theta2 / S(6) * (S(1) - theta2 / S(20));
       b = S(0.5) - theta2 / S(24) * (S(1) - theta2 / S(30));
-      c = S(1) / S(6) - theta2 / S(120) * (S(1) - theta2 / S(42));
+      c = sixth - theta2 / S(120) * (S(1) - theta2 / S(42));
     } else {
-      const S s = std::sin(theta), co = std::cos(theta);
+      const S s = sin(theta), co = cos(theta);
       a = s / theta;
       b = (S(1) - co) / theta2;
       c = (theta - s) / (theta2 * theta);
@@ -52,12 +60,17 @@ struct ExpCoefficients {
 
 // d such that J_r⁻¹ = I + [ω]/2 + d[ω]²: d = 1/θ² - cot(θ/2)/(2θ).
 template <class S>
-S inverse_jacobian_coefficient(S theta2) {
-  const S theta = std::sqrt(theta2);
-  if (theta < ScalarTraits<S>::small_angle())
-    return S(1) / S(12) + theta2 / S(720) + theta2 * theta2 / S(30240);
+S inverse_jacobian_coefficient(const S& theta2) {
+  using std::cos;
+  using std::sin;
+  using std::sqrt;
+  const S theta = sqrt(theta2);
+  if (theta < ScalarTraits<S>::small_angle()) {
+    const S twelfth = S(1) / S(12);  // named, as in ExpCoefficients
+    return twelfth + theta2 / S(720) + theta2 * theta2 / S(30240);
+  }
   const S half = theta / S(2);
-  return S(1) / theta2 - std::cos(half) / (S(2) * theta * std::sin(half));
+  return S(1) / theta2 - cos(half) / (S(2) * theta * sin(half));
 }
 }  // namespace detail
 
@@ -113,10 +126,12 @@ template <class Derived>
 Vector3<typename Derived::Scalar> log(const Eigen::MatrixBase<Derived>& R,
                                       Matrix3<typename Derived::Scalar>* J_r_inv = nullptr) {
   using S = typename Derived::Scalar;
+  using std::atan2;
+  using std::sqrt;
   const Vector3<S> skew = vee(R);  // sinθ · axis
   const S s = skew.norm();
-  const S c = std::clamp((R.trace() - S(1)) / S(2), S(-1), S(1));
-  const S theta = std::atan2(s, c);
+  const S c = std::clamp(S((R.trace() - S(1)) / S(2)), S(-1), S(1));
+  const S theta = atan2(s, c);
   Vector3<S> w;
   if (c > S(-0.5)) {
     // θ < 2π/3: θ/sinθ is well conditioned (series near 0).
@@ -129,7 +144,7 @@ Vector3<typename Derived::Scalar> log(const Eigen::MatrixBase<Derived>& R,
     const Matrix3<S> M = (R + R.transpose()) / S(2) - c * Matrix3<S>::Identity();
     Eigen::Index k;
     M.diagonal().maxCoeff(&k);
-    Vector3<S> n = M.col(k) / std::sqrt(std::max(M(k, k) * (S(1) - c), ScalarTraits<S>::epsilon()));
+    Vector3<S> n = M.col(k) / sqrt(std::max(S(M(k, k) * (S(1) - c)), ScalarTraits<S>::epsilon()));
     n.normalize();
     if (n.dot(skew) < S(0)) n = -n;
     w = theta * n;

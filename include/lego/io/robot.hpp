@@ -203,7 +203,7 @@ class RobotBuilderTpl {
     for (std::size_t j = 0; j < joints_.size(); ++j) {
       const kinematics::JointTpl<Scalar>& J = joints_[j];
       const JointSourceTpl<Scalar>& src = robot_.sources[j];
-      if (!J.axis.allFinite() || !J.anchor.allFinite() || !std::isfinite(J.reference))
+      if (!J.axis.allFinite() || !J.anchor.allFinite() || !is_finite(J.reference))
         throw ParseError(src.file, src.line, 0, "joint '" + J.name + "': its world axis or anchor is not finite (numbers too large)");
       if (J.limited && !(J.lower <= J.upper))
         throw ParseError(src.file, src.line, 0, "joint '" + J.name + "': expected lower limit <= upper limit");

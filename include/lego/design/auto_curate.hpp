@@ -75,74 +75,81 @@ inline bool hand_like_body(const std::string& name) {
   return contains_any(s, {"hand", "palm", "gripper", "_ee", "ee_", "tool", "tcp", "wrist", "end_effector"});
 }
 
-inline double abs_cos(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
-  const double n = a.norm() * b.norm();
-  return n > 0 ? std::abs(a.dot(b)) / n : 0.0;
+template <class S>
+S abs_cos(const Vector3<S>& a, const Vector3<S>& b) {
+  using std::abs;
+  const S n = a.norm() * b.norm();
+  return n > S(0) ? S(abs(a.dot(b)) / n) : S(0);
 }
 
 // Splits one arm chain (model joint indices, root first) into the six arm groups.
-inline std::array<std::vector<int>, 6> split_arm(const io::Robot& robot, const std::vector<int>& chain,
-                                                 const Eigen::Vector3d& hand) {
-  const kinematics::Model& m = robot.model;
+template <class S>
+std::array<std::vector<int>, 6> split_arm(const io::RobotTpl<S>& robot, const std::vector<int>& chain,
+                                          const Vector3<S>& hand) {
+  const kinematics::ModelTpl<S>& m = robot.model;
   std::array<std::vector<int>, 6> groups;
   auto at = [&](Group g) -> std::vector<int>& { return groups[int(g) - int(Group::girdle)]; };
   if (chain.empty()) return groups;
   std::vector<NameClass> cls;
   for (int j : chain) cls.push_back(name_class(m.joint(j).name));
   // Shoulder point estimate: mean anchor of the shoulder-named joints, else the first non-girdle joint.
-  Eigen::Vector3d S = Eigen::Vector3d::Zero();
+  Vector3<S> shoulder = Vector3<S>::Zero();
   int ns = 0;
   for (std::size_t i = 0; i < chain.size(); ++i)
-    if (cls[i] == NameClass::shoulder) S += m.joint(chain[i]).anchor, ++ns;
-  if (ns) S /= ns;
-  else S = m.joint(chain[cls[0] == NameClass::girdle && chain.size() > 1 ? 1 : 0]).anchor;
+    if (cls[i] == NameClass::shoulder) shoulder += m.joint(chain[i]).anchor, ++ns;
+  if (ns) shoulder /= S(ns);
+  else shoulder = m.joint(chain[cls[0] == NameClass::girdle && chain.size() > 1 ? 1 : 0]).anchor;
 
   // The elbow: among joints whose axis is perpendicular (|cos| < 0.5) to the arm segments on both
   // sides of it (from the nearest distinct anchor before it to the nearest distinct anchor or the hand
   // after it), the one farthest from both the first arm anchor and the hand; elbow-named joints first.
-  std::vector<Eigen::Vector3d> points;
+  std::vector<Vector3<S>> points;
   for (int j : chain) points.push_back(m.joint(j).anchor);
   points.push_back(hand);
-  const double distinct = 1e-2 * std::max((hand - points.front()).norm(), 1e-9);
+  const S distinct = S(1e-2) * std::max(S((hand - points.front()).norm()), S(1e-9));
   auto perpendicularity = [&](std::size_t i) {
-    const Eigen::Vector3d& a = points[i];
-    double worst = 0;
+    const Vector3<S>& a = points[i];
+    S worst = 0;
     for (std::size_t k = i; k-- > 0;)
       if ((points[k] - a).norm() > distinct) {
-        worst = std::max(worst, abs_cos(m.joint(chain[i]).axis, a - points[k]));
+        const Vector3<S> segment = a - points[k];
+        worst = std::max(worst, abs_cos(m.joint(chain[i]).axis, segment));
         break;
       }
     for (std::size_t k = i + 1; k < points.size(); ++k)
       if ((points[k] - a).norm() > distinct) {
-        worst = std::max(worst, abs_cos(m.joint(chain[i]).axis, points[k] - a));
+        const Vector3<S> segment = points[k] - a;
+        worst = std::max(worst, abs_cos(m.joint(chain[i]).axis, segment));
         break;
       }
     return worst;
   };
   int elbow = -1;
-  double best = -1;
+  S best = -1;
   for (int pass = 0; pass < 3 && elbow < 0; ++pass)
     for (std::size_t i = 1; i < chain.size(); ++i) {
       if (pass == 0 && cls[i] != NameClass::elbow) continue;
       if (pass == 1 && cls[i] == NameClass::wrist) continue;
-      if (pass < 2 && perpendicularity(i) >= 0.5) continue;
-      const double reach = std::min((points[i] - points.front()).norm(), (hand - points[i]).norm());
-      const double s = pass < 2 ? reach : -perpendicularity(i);
-      if (s > best) best = s, elbow = int(i);
+      if (pass < 2 && perpendicularity(i) >= S(0.5)) continue;
+      const S reach = std::min(S((points[i] - points.front()).norm()), S((hand - points[i]).norm()));
+      const S score = pass < 2 ? reach : S(-perpendicularity(i));
+      if (score > best) best = score, elbow = int(i);
     }
   if (elbow < 0) elbow = std::min<int>(3, int(chain.size()) - 1);
   at(Group::elbow).push_back(chain[elbow]);
-  const Eigen::Vector3d E = m.joint(chain[elbow]).anchor;
+  const Vector3<S> E = m.joint(chain[elbow]).anchor;
 
   // Before the elbow.
   std::vector<int> pre;
   for (int i = 0; i < elbow; ++i) {
     const int j = chain[i];
-    const bool along = abs_cos(m.joint(j).axis, E - S) > 0.8;
+    const Vector3<S> upper_arm = E - shoulder;
+    const bool along = abs_cos(m.joint(j).axis, upper_arm) > S(0.8);
     if (cls[i] == NameClass::girdle && at(Group::girdle).empty()) at(Group::girdle).push_back(j);
     else if (cls[i] == NameClass::upper_arm && at(Group::upper_arm).empty()) at(Group::upper_arm).push_back(j);
     else if (cls[i] == NameClass::elbow && along && at(Group::upper_arm).empty()) at(Group::upper_arm).push_back(j);
-    else if (cls[i] == NameClass::none && i == elbow - 1 && along && i >= 2 && (m.joint(j).anchor - S).norm() > 0.15 * (E - S).norm() &&
+    else if (cls[i] == NameClass::none && i == elbow - 1 && along && i >= 2 &&
+             (m.joint(j).anchor - shoulder).norm() > S(0.15) * (E - shoulder).norm() &&
              at(Group::upper_arm).empty())
       at(Group::upper_arm).push_back(j);
     else pre.push_back(j);
@@ -163,7 +170,8 @@ inline std::array<std::vector<int>, 6> split_arm(const io::Robot& robot, const s
   std::vector<int> post;
   for (std::size_t i = elbow + 1; i < chain.size(); ++i) {
     const int j = chain[i];
-    const bool along = abs_cos(m.joint(j).axis, hand - E) > 0.8;
+    const Vector3<S> forearm = hand - E;
+    const bool along = abs_cos(m.joint(j).axis, forearm) > S(0.8);
     if (at(Group::forearm).empty() && post.empty() &&
         (cls[i] == NameClass::forearm || (along && cls[i] != NameClass::wrist && chain.size() - i >= 2)))
       at(Group::forearm).push_back(j);
@@ -182,16 +190,16 @@ inline std::array<std::vector<int>, 6> split_arm(const io::Robot& robot, const s
 
 // A proposed curation of `robot` (id and file as given), without a pose; `rotation_rpy` takes the
 // file's world to the canonical frame. Throws InvalidArgument when no two arms can be found.
-inline Curation propose_curation(const io::Robot& robot, const std::string& id, const std::string& file,
-                                 const Eigen::Vector3d& rotation_rpy = Eigen::Vector3d::Zero()) {
-  const kinematics::Model& m = robot.model;
+template <class S>
+Curation propose_curation(const io::RobotTpl<S>& robot, const std::string& id, const std::string& file,
+                          const Eigen::Vector3d& rotation_rpy = Eigen::Vector3d::Zero()) {
+  using std::abs;
+  const kinematics::ModelTpl<S>& m = robot.model;
   const int n = m.num_joints();
   const std::string who = "automatic curation of '" + id + "' (" + robot.file + "): ";
-  const Eigen::Matrix3d R = (Eigen::AngleAxisd(rotation_rpy.z(), Eigen::Vector3d::UnitZ()) *
-                             Eigen::AngleAxisd(rotation_rpy.y(), Eigen::Vector3d::UnitY()) *
-                             Eigen::AngleAxisd(rotation_rpy.x(), Eigen::Vector3d::UnitX())).toRotationMatrix();
+  const Matrix3<S> R = curation_rotation<S>(rotation_rpy);
   std::vector<char> kept(n, 0), follower(n, 0);
-  for (const io::Mimic& mm : robot.mimics)
+  for (const io::MimicTpl<S>& mm : robot.mimics)
     if (mm.joint >= 0) follower[mm.joint] = 1;
   for (int j = 0; j < n; ++j)
     kept[j] = m.joint(j).type == kinematics::JointType::revolute && !follower[j] && !detail::excluded_joint_name(m.joint(j).name);
@@ -208,7 +216,7 @@ inline Curation propose_curation(const io::Robot& robot, const std::string& id, 
       base = children[0];
     else break;
   }
-  const Eigen::Vector3d base_p = R * robot.bodies[base].pose.p;
+  const Vector3<S> base_p = R * robot.bodies[base].pose.p;
 
   auto chain_of = [&](int j) {
     std::vector<int> c;
@@ -228,17 +236,17 @@ inline Curation propose_curation(const io::Robot& robot, const std::string& id, 
   for (int j = 0; j < n; ++j)
     if (kept[j] && !has_kept_child[j]) tips.push_back(j);
 
-  double scale = 0;
-  for (int t : tips) scale = std::max(scale, (R * m.joint(t).anchor - base_p).norm());
-  const double eps = 0.05 * scale;
+  S scale = 0;
+  for (int t : tips) scale = std::max(scale, S((R * m.joint(t).anchor - base_p).norm()));
+  const S eps = S(0.05) * scale;
   int tip[2] = {-1, -1};
   for (int t : tips) {
-    const double y = (R * m.joint(t).anchor - base_p).y();
+    const S y = (R * m.joint(t).anchor - base_p).y();
     const int side = y > eps ? 0 : y < -eps ? 1 : -1;
     if (side < 0) continue;
     const std::size_t len = chain_of(t).size();
     if (tip[side] < 0 || len > chain_of(tip[side]).size() ||
-        (len == chain_of(tip[side]).size() && std::abs(y) > std::abs((R * m.joint(tip[side]).anchor - base_p).y())))
+        (len == chain_of(tip[side]).size() && abs(y) > abs(S((R * m.joint(tip[side]).anchor - base_p).y()))))
       tip[side] = t;
   }
   if (tip[0] < 0 || tip[1] < 0) throw InvalidArgument(who + "could not find a joint chain on each side (left y > 0, right y < 0)");
@@ -256,7 +264,7 @@ inline Curation propose_curation(const io::Robot& robot, const std::string& id, 
   for (int j : torso) c.torso.push_back(m.joint(j).name);
 
   // Hand bodies.
-  Eigen::Vector3d hand_p[2];
+  Vector3<S> hand_p[2];
   for (int s = 0; s < 2; ++s) {
     const int tb = robot.sources[tip[s]].body;
     int hand = tb;
@@ -271,7 +279,7 @@ inline Curation propose_curation(const io::Robot& robot, const std::string& id, 
 
   // Neck.
   int head = -1;
-  double head_z = -1e300;
+  S head_z = -ScalarTraits<S>::infinity();
   for (int t : tips) {
     if (t == tip[0] || t == tip[1]) continue;
     const std::vector<int> ch = chain_of(t);
@@ -279,7 +287,7 @@ inline Curation propose_curation(const io::Robot& robot, const std::string& id, 
     bool named = false;
     for (int j : ch)
       if (detail::contains_any(detail::lower(m.joint(j).name), {"head", "neck"})) named = true;
-    const double z = (R * m.joint(t).anchor).z() + (named ? 1e6 : 0);
+    const S z = S((R * m.joint(t).anchor).z()) + (named ? S(1e6) : S(0));
     if (z > head_z) head_z = z, head = t;
   }
   if (head >= 0) {
@@ -315,10 +323,11 @@ inline Curation propose_curation(const io::Robot& robot, const std::string& id, 
 }
 
 // The proposed curation with its A-pose solved (the <pose> entries filled).
-inline Curation auto_curate(const io::Robot& robot, const std::string& id, const std::string& file,
-                            const Eigen::Vector3d& rotation_rpy = Eigen::Vector3d::Zero()) {
+template <class S>
+Curation auto_curate(const io::RobotTpl<S>& robot, const std::string& id, const std::string& file,
+                     const Eigen::Vector3d& rotation_rpy = Eigen::Vector3d::Zero()) {
   Curation c = propose_curation(robot, id, file, rotation_rpy);
-  const CuratedRobot r = resolve(c, robot);
+  const CuratedRobotTpl<S> r = resolve(c, robot);
   c.pose = apose_entries(r, solve_apose(r).q);
   return c;
 }

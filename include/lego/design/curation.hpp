@@ -13,7 +13,9 @@
 #include <vector>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
+#include "lego/core/types.hpp"
 #include "lego/design/taxonomy.hpp"
 #include "lego/io/load_robot.hpp"
 #include "lego/io/robot.hpp"
@@ -55,16 +57,26 @@ struct Curation {
   }
 };
 
-// The curation resolved against the loaded robot.
-struct CuratedRobot {
+// The curation resolved against the loaded robot, in the robot's Scalar.
+template <class Scalar>
+struct CuratedRobotTpl {
   Curation curation;
-  io::Robot robot;
-  Eigen::VectorXd apose;                 // every model joint's value at the A-pose
+  io::RobotTpl<Scalar> robot;
+  VectorX<Scalar> apose;                 // every model joint's value at the A-pose
   int base_body = -1;
   std::array<int, 2> hand_body{-1, -1};  // by Side
   std::array<int, full_slots> slots;     // full-layout slot → model joint, -1 = empty
-  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();  // file world → canonical frame
+  Matrix3<Scalar> rotation = Matrix3<Scalar>::Identity();  // file world → canonical frame
 };
+using CuratedRobot = CuratedRobotTpl<double>;
+
+// The rotation R = Rz(yaw) Ry(pitch) Rx(roll) of a curation's roll, pitch, yaw (file world → canonical).
+template <class S>
+Matrix3<S> curation_rotation(const Eigen::Vector3d& rpy) {
+  using AngleAxis = Eigen::AngleAxis<S>;
+  return (AngleAxis(S(rpy.z()), Vector3<S>::UnitZ()) * AngleAxis(S(rpy.y()), Vector3<S>::UnitY()) *
+          AngleAxis(S(rpy.x()), Vector3<S>::UnitX())).toRotationMatrix();
+}
 
 namespace detail {
 inline std::vector<std::string> joint_names(const io::xml::Element& group) {
@@ -198,8 +210,9 @@ inline std::string write_curation(const Curation& c) {
 // Resolves names against the robot: slot → joint indices, the A-pose configuration, base and hand
 // bodies. Throws InvalidArgument naming the robot and the name that does not resolve, a group with
 // more joints than slots, or a joint used twice.
-inline CuratedRobot resolve(const Curation& curation, io::Robot robot) {
-  CuratedRobot r;
+template <class S>
+CuratedRobotTpl<S> resolve(const Curation& curation, io::RobotTpl<S> robot) {
+  CuratedRobotTpl<S> r;
   r.curation = curation;
   const std::string who = "curation of '" + curation.robot + "': ";
   auto joint_index = [&](const std::string& name) {
@@ -233,10 +246,8 @@ inline CuratedRobot resolve(const Curation& curation, io::Robot robot) {
     }
   }
   r.apose = robot.model.reference_configuration();
-  for (const auto& [name, q] : curation.pose) r.apose[joint_index(name)] = q;
-  const Eigen::Vector3d& e = curation.rotation_rpy;
-  r.rotation = (Eigen::AngleAxisd(e.z(), Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(e.y(), Eigen::Vector3d::UnitY()) *
-                Eigen::AngleAxisd(e.x(), Eigen::Vector3d::UnitX())).toRotationMatrix();
+  for (const auto& [name, q] : curation.pose) r.apose[joint_index(name)] = S(q);
+  r.rotation = curation_rotation<S>(curation.rotation_rpy);
   r.robot = std::move(robot);
   return r;
 }
@@ -252,16 +263,17 @@ inline std::vector<std::string> curation_files(const std::string& dir) {
 }
 
 // Every curation of curation_dir (data/curation) resolved against its robot's file
-// robots_dir/<id>/<file> (../shared/data/robots), in file-name order. Robots whose model file is
-// absent are left out, so a partial data tree gives the robots it has. Throws what load_curation,
-// io::load_robot and resolve throw.
-inline std::vector<CuratedRobot> load_curated_robots(const std::string& curation_dir, const std::string& robots_dir) {
-  std::vector<CuratedRobot> out;
+// robots_dir/<id>/<file> (the shared robot files, see docs/curation.md), in file-name order, in
+// Scalar S. Robots whose model file is absent are left out, so a partial data tree gives the robots
+// it has. Throws what load_curation, io::load_robot and resolve throw.
+template <class S = double>
+std::vector<CuratedRobotTpl<S>> load_curated_robots(const std::string& curation_dir, const std::string& robots_dir) {
+  std::vector<CuratedRobotTpl<S>> out;
   for (const std::string& f : curation_files(curation_dir)) {
     Curation c = load_curation(f);
     const std::string robot_file = robots_dir + "/" + c.robot + "/" + c.file;
     if (!std::filesystem::exists(robot_file)) continue;
-    out.push_back(resolve(c, io::load_robot(robot_file)));
+    out.push_back(resolve(c, io::load_robot<S>(robot_file)));
   }
   return out;
 }

@@ -13,6 +13,7 @@
 
 #include "lego/core/error.hpp"
 #include "lego/core/scalar.hpp"
+#include "lego/core/types.hpp"
 #include "lego/design/mirror.hpp"
 #include "lego/design/screw_features.hpp"
 #include "lego/design/taxonomy.hpp"
@@ -25,14 +26,17 @@ inline constexpr double activation_threshold = 0.5;
 
 // Every decoded joint may move ±150° about the A-pose (decoded designs carry no limits; why this
 // range: docs/design.md).
-inline double default_joint_range() { return deg2rad(150.0); }
+template <class S = double>
+S default_joint_range() { return deg2rad(S(150.0)); }
 
 // A decoded design: the mirrored full upper body and where its joints came from.
-struct DecodedDesign {
-  kinematics::Model model;
+template <class Scalar>
+struct DecodedDesignTpl {
+  kinematics::ModelTpl<Scalar> model;
   std::array<int, full_slots> joint_of_slot{};  // full-layout slot → model joint, -1 = inactive
   int n_tot = 0;                                // active joints of the mirrored body
 };
+using DecodedDesign = DecodedDesignTpl<double>;
 
 // The name of the joint decoded from full-layout slot s: "torso_0", "neck_1", "l_shoulder_2", "r_wrist_0".
 inline std::string slot_name(int s) {
@@ -42,12 +46,15 @@ inline std::string slot_name(int s) {
 }
 
 // The full body to build, slot by slot, in normalised canonical coordinates at the A-pose.
-struct BodySlots {
+template <class Scalar>
+struct BodySlotsTpl {
+  using Columns = Eigen::Matrix<Scalar, 3, full_slots>;
   std::array<bool, full_slots> active{};
-  Eigen::Matrix<double, 3, full_slots> axis = Eigen::Matrix<double, 3, full_slots>::Zero();    // unit where active
-  Eigen::Matrix<double, 3, full_slots> anchor = Eigen::Matrix<double, 3, full_slots>::Zero();
-  std::array<Eigen::Vector3d, 6> joi{};  // positions, in design::joi_frames order
+  Columns axis = Columns::Zero();    // unit where active
+  Columns anchor = Columns::Zero();
+  std::array<Vector3<Scalar>, 6> joi{};  // positions, in design::joi_frames order
 };
+using BodySlots = BodySlotsTpl<double>;
 
 // Index into design::joi_frames of group g (shoulder, elbow or wrist) on `side`.
 constexpr int joi_index(Group g, Side side) {
@@ -56,14 +63,15 @@ constexpr int joi_index(Group g, Side side) {
 
 // The model of `body`: active slots chained by the taxonomy, JOI frames carried by the last active
 // joint at or before their group (else the last active torso joint, else the base).
-inline DecodedDesign build_upper_body(const BodySlots& body) {
-  DecodedDesign out;
+template <class S>
+DecodedDesignTpl<S> build_upper_body(const BodySlotsTpl<S>& body) {
+  DecodedDesignTpl<S> out;
   out.joint_of_slot.fill(-1);
-  std::vector<kinematics::Joint> joints;
+  std::vector<kinematics::JointTpl<S>> joints;
   joints.reserve(full_slots);
-  const double range = default_joint_range();
+  const S range = default_joint_range<S>();
   auto add = [&](int s, int parent) {
-    kinematics::Joint J;
+    kinematics::JointTpl<S> J;
     J.name = slot_name(s);
     J.parent = parent;
     J.axis = body.axis.col(s);
@@ -81,7 +89,7 @@ inline DecodedDesign build_upper_body(const BodySlots& body) {
     if (body.active[s]) torso_tip = add(s, torso_tip);
   for (int s = neck, tip = torso_tip; s < half_offset(Group::girdle); ++s)
     if (body.active[s]) tip = add(s, tip);
-  std::vector<kinematics::Frame> frames;
+  std::vector<kinematics::FrameTpl<S>> frames;
   frames.reserve(joi_frames.size());
   for (Side side : {Side::left, Side::right}) {
     int tip = torso_tip;
@@ -94,12 +102,12 @@ inline DecodedDesign build_upper_body(const BodySlots& body) {
     }
     for (Group g : {Group::shoulder, Group::elbow, Group::wrist}) {
       const int i = joi_index(g, side);
-      frames.push_back({std::string(joi_frames[i]), carrier[int(g)], SE3(Eigen::Matrix3d::Identity(), body.joi[i])});
+      frames.push_back({std::string(joi_frames[i]), carrier[int(g)], SE3Tpl<S>(Matrix3<S>::Identity(), body.joi[i])});
     }
   }
   // frames were pushed left (shoulder, elbow, wrist) then right: the joi_frames order.
   out.n_tot = int(joints.size());
-  out.model = kinematics::Model(std::move(joints), std::move(frames));
+  out.model = kinematics::ModelTpl<S>(std::move(joints), std::move(frames));
   return out;
 }
 
@@ -111,9 +119,10 @@ void require_design(const Eigen::MatrixBase<D>& x, int size, const char* what) {
   if (!x.allFinite()) throw InvalidArgument(std::string(what) + ": expected finite values (the design vector holds NaN or inf)");
 }
 // Whether a decoded axis is active; its unit direction in `unit`. stableNorm: no overflow for huge values.
-inline bool activate(const Eigen::Vector3d& w, Eigen::Vector3d& unit) {
-  const double n = w.stableNorm();
-  if (!(n >= activation_threshold)) return false;
+template <class S>
+bool activate(const Vector3<S>& w, Vector3<S>& unit) {
+  const S n = w.stableNorm();
+  if (!(n >= S(activation_threshold))) return false;
   unit = w / n;
   return true;
 }
@@ -125,7 +134,7 @@ int screw_n_tot(const Eigen::MatrixBase<D>& x) {
   detail::require_design(x, screw_features, "screw_n_tot");
   int n = 0;
   for (int h = 0; h < half_slots; ++h)
-    if (Eigen::Vector3d(x.template segment<3>(6 * h)).stableNorm() >= activation_threshold)
+    if (Vector3<typename D::Scalar>(x.template segment<3>(6 * h)).stableNorm() >= typename D::Scalar(activation_threshold))
       n += is_arm_group(half_group(h)) ? 2 : 1;
   return n;
 }
@@ -134,13 +143,14 @@ int screw_n_tot(const Eigen::MatrixBase<D>& x) {
 // mean decoded q of their group's slots, active or not. Throws InvalidArgument for a wrong size or
 // a non-finite value; any finite vector decodes (all-zero: no joints, JOI at the base).
 template <class D>
-DecodedDesign decode_screw(const Eigen::MatrixBase<D>& x) {
+DecodedDesignTpl<typename D::Scalar> decode_screw(const Eigen::MatrixBase<D>& x) {
+  using S = typename D::Scalar;
   detail::require_design(x, screw_features, "decode_screw");
-  BodySlots body;
+  BodySlotsTpl<S> body;
   for (int h = 0; h < half_slots; ++h) {
     const int s = full_of_half(h);
-    const Eigen::Vector3d w = x.template segment<3>(6 * h), q = x.template segment<3>(6 * h + 3);
-    Eigen::Vector3d u = Eigen::Vector3d::Zero();
+    const Vector3<S> w = x.template segment<3>(6 * h), q = x.template segment<3>(6 * h + 3);
+    Vector3<S> u = Vector3<S>::Zero();
     body.active[s] = detail::activate(w, u);
     if (body.active[s]) body.axis.col(s) = u;
     body.anchor.col(s) = q;
@@ -152,9 +162,9 @@ DecodedDesign decode_screw(const Eigen::MatrixBase<D>& x) {
     }
   }
   for (Group g : {Group::shoulder, Group::elbow, Group::wrist}) {
-    Eigen::Vector3d p = Eigen::Vector3d::Zero();
+    Vector3<S> p = Vector3<S>::Zero();
     const int first = half_offset(g), n = slot_count(g);
-    for (int h = first; h < first + n; ++h) p += x.template segment<3>(6 * h + 3) / double(n);  // /n first: no overflow
+    for (int h = first; h < first + n; ++h) p += x.template segment<3>(6 * h + 3) / S(n);  // /n first: no overflow
     body.joi[joi_index(g, Side::right)] = p;
     body.joi[joi_index(g, Side::left)] = mirror_point(p);
   }

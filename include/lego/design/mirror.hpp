@@ -6,24 +6,31 @@
 
 #include <Eigen/Core>
 
+#include "lego/core/types.hpp"
 #include "lego/design/screw_features.hpp"
 
 namespace lego::design {
 
-// The reflection of a point or an axis across y = 0.
-inline Eigen::Vector3d mirror_point(const Eigen::Vector3d& v) { return Eigen::Vector3d(v.x(), -v.y(), v.z()); }
+// The reflection of a point or an axis (a 3-vector) across y = 0.
+template <class D>
+Vector3<typename D::Scalar> mirror_point(const Eigen::MatrixBase<D>& point) {
+  const Vector3<typename D::Scalar> v = point;
+  return Vector3<typename D::Scalar>(v.x(), -v.y(), v.z());
+}
 
 // The screw slot (ωx ωy ωz qx qy qz) reflected across y = 0.
-inline Eigen::Matrix<double, 6, 1> mirror_screw_slot(const Eigen::Matrix<double, 6, 1>& s) {
-  Eigen::Matrix<double, 6, 1> m = s;
+template <class D>
+Vector6<typename D::Scalar> mirror_screw_slot(const Eigen::MatrixBase<D>& s) {
+  Vector6<typename D::Scalar> m = s;
   m[1] = -m[1];
   m[4] = -m[4];
   return m;
 }
 
 // The DH slot (θ, d, a, α, τ) of the reflected chain: rotations reverse sense, lengths stay.
-inline Eigen::Matrix<double, 5, 1> mirror_dh_slot(const Eigen::Matrix<double, 5, 1>& s) {
-  Eigen::Matrix<double, 5, 1> m = s;
+template <class D>
+Eigen::Matrix<typename D::Scalar, 5, 1> mirror_dh_slot(const Eigen::MatrixBase<D>& s) {
+  Eigen::Matrix<typename D::Scalar, 5, 1> m = s;
   m[0] = -m[0];
   m[3] = -m[3];
   return m;
@@ -31,14 +38,16 @@ inline Eigen::Matrix<double, 5, 1> mirror_dh_slot(const Eigen::Matrix<double, 5,
 
 // The rotation by θ about the reflected axis equals the reflection of the rotation by −θ about the
 // axis: a mirrored joint driven by −θ reproduces the mirror image of the original driven by θ.
-inline double mirror_angle(double theta) { return -theta; }
+template <class S>
+S mirror_angle(S theta) { return -theta; }
 
 // How far a robot's real left arm is from the mirror image of its right arm: the largest distance
 // (metres) between the left shoulder, elbow and wrist points and the mirrored right ones, at the A-pose.
-inline double arm_asymmetry(const ScrewFeatures& f) {
-  double worst = 0;
+template <class S>
+S arm_asymmetry(const ScrewFeaturesTpl<S>& f) {
+  S worst = 0;
   for (Group g : {Group::shoulder, Group::elbow, Group::wrist})
-    worst = std::max(worst, (group_point(f, g, Side::left) - mirror_point(group_point(f, g, Side::right))).norm());
+    worst = std::max(worst, S((group_point(f, g, Side::left) - mirror_point(group_point(f, g, Side::right))).norm()));
   return worst * f.scale;
 }
 
@@ -47,21 +56,22 @@ inline double arm_asymmetry(const ScrewFeatures& f) {
 // solutions did. Joint by joint down the chain, once the joints above are mirrored: a twin whose
 // axis is then the reflected right axis turns by the negated angle (mirror_angle), one whose axis is
 // reversed by the same angle. False (q untouched) when the arms' groups differ in joint count.
-inline bool mirror_left_pose(const CuratedRobot& r, Eigen::VectorXd& q) {
+template <class S>
+bool mirror_left_pose(const CuratedRobotTpl<S>& r, VectorX<S>& q) {
   constexpr int shift = half_slots - half_offset(Group::girdle);  // right slot → left slot
   for (int s = full_offset(Group::girdle, Side::right); s < full_slots; ++s)
     if ((r.slots[s] < 0) != (r.slots[s - shift] < 0)) return false;
-  const kinematics::Model& m = r.robot.model;
-  kinematics::Data right(m), left(m);
+  const kinematics::ModelTpl<S>& m = r.robot.model;
+  kinematics::DataTpl<S> right(m), left(m);
   kinematics::fk(m, right, r.apose);
-  Eigen::VectorXd p = r.apose;
+  VectorX<S> p = r.apose;
   for (int s = full_offset(Group::girdle, Side::right); s < full_slots; ++s) {
     const int jr = r.slots[s], jl = r.slots[s - shift];
     if (jr < 0) continue;
     kinematics::fk(m, left, p);  // the left axis depends only on the joints above it, already set
-    const double same = (r.rotation * left.axis.col(jl)).dot(mirror_point(r.rotation * right.axis.col(jr)));
-    const double angle = r.apose[jr] - m.joint(jr).reference;
-    p[jl] = m.joint(jl).reference + (same > 0 ? mirror_angle(angle) : angle);
+    const S same = (r.rotation * left.axis.col(jl)).dot(mirror_point(r.rotation * right.axis.col(jr)));
+    const S angle = r.apose[jr] - m.joint(jr).reference;
+    p[jl] = m.joint(jl).reference + (same > S(0) ? mirror_angle(angle) : angle);
   }
   q = p;
   return true;
@@ -69,9 +79,10 @@ inline bool mirror_left_pose(const CuratedRobot& r, Eigen::VectorXd& q) {
 
 // The structural asymmetry of a robot: arm_asymmetry() with the left arm posed by mirror_left_pose(),
 // so only the geometry of the two arms differs (metres); negative when the arms' joint counts differ.
-inline double structural_asymmetry(const CuratedRobot& r) {
-  CuratedRobot mirrored = r;
-  if (!mirror_left_pose(r, mirrored.apose)) return -1;
+template <class S>
+S structural_asymmetry(const CuratedRobotTpl<S>& r) {
+  CuratedRobotTpl<S> mirrored = r;
+  if (!mirror_left_pose(r, mirrored.apose)) return S(-1);
   return arm_asymmetry(encode_screw(mirrored));
 }
 

@@ -20,8 +20,10 @@ namespace lego::design {
 // Below this axis norm a slot counts as missing at extraction (App. C.3).
 inline constexpr double extraction_threshold = 1e-2;
 
-using ScrewVector = Eigen::Matrix<double, screw_features, 1>;              // 120: torso, neck, right arm
-using FullScrewVector = Eigen::Matrix<double, full_slots * screw_values_per_slot, 1>;  // 180
+template <class Scalar> using ScrewVectorTpl = Eigen::Matrix<Scalar, screw_features, 1>;  // 120: torso, neck, right arm
+template <class Scalar> using FullScrewVectorTpl = Eigen::Matrix<Scalar, full_slots * screw_values_per_slot, 1>;  // 180
+using ScrewVector = ScrewVectorTpl<double>;
+using FullScrewVector = FullScrewVectorTpl<double>;
 
 // The group kind of full-layout slot s (torso 0–5, neck 6–9, left arm 10–19, right arm 20–29).
 constexpr Group full_group(int s) { return half_group(s < half_slots ? s : s - (half_slots - half_offset(Group::girdle))); }
@@ -31,43 +33,53 @@ constexpr Side full_side(int s) { return s >= half_offset(Group::girdle) && s < 
 constexpr int full_of_half(int h) { return h < half_offset(Group::girdle) ? h : h + (half_slots - half_offset(Group::girdle)); }
 
 // A curated robot's slots at its A-pose, normalised. q_canonical (m) = base + scale · q.
-struct ScrewFeatures {
+template <class Scalar>
+struct ScrewFeaturesTpl {
+  using Slots = Eigen::Matrix<Scalar, 6, full_slots>;
   // Column s = full-layout slot s: (ωx, ωy, ωz, qx, qy, qz); ω = 0 for a missing slot, q imputed.
-  Eigen::Matrix<double, 6, full_slots> slots = Eigen::Matrix<double, 6, full_slots>::Zero();
+  Slots slots = Slots::Zero();
   std::array<bool, full_slots> valid{};  // the slot holds a curated joint
   // The hand point per Side (hand body origin, or the curation's hand_point on it): the virtual wrist, the TCP.
-  std::array<Eigen::Vector3d, 2> hand{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
-  Eigen::Vector3d base = Eigen::Vector3d::Zero();  // base body origin in the canonical frame (m)
-  double scale = 1;                                // shoulder-to-base distance (m)
+  std::array<Vector3<Scalar>, 2> hand{Vector3<Scalar>::Zero(), Vector3<Scalar>::Zero()};
+  Vector3<Scalar> base = Vector3<Scalar>::Zero();  // base body origin in the canonical frame (m)
+  Scalar scale = 1;                                // shoulder-to-base distance (m)
 };
+using ScrewFeatures = ScrewFeaturesTpl<double>;
 
 // The point of interest of group g on `side`: the mean q of its slots (imputed slots included, so
 // a partly empty group keeps the mean of its joints and an empty one its inherited point).
-inline Eigen::Vector3d group_point(const ScrewFeatures& f, Group g, Side side = Side::right) {
+template <class S>
+Vector3<S> group_point(const ScrewFeaturesTpl<S>& f, Group g, Side side = Side::right) {
   const int first = full_offset(g, side), n = slot_count(g);
-  Eigen::Vector3d p = Eigen::Vector3d::Zero();
-  for (int s = first; s < first + n; ++s) p += f.slots.col(s).tail<3>() / double(n);
+  Vector3<S> p = Vector3<S>::Zero();
+  for (int s = first; s < first + n; ++s) p += f.slots.col(s).template tail<3>() / S(n);
   return p;
 }
 
 // A normalised position back in metres, in the canonical frame.
-inline Eigen::Vector3d denormalise(const ScrewFeatures& f, const Eigen::Vector3d& q) { return f.base + f.scale * q; }
+template <class S, class D>
+Vector3<S> denormalise(const ScrewFeaturesTpl<S>& f, const Eigen::MatrixBase<D>& q_normalised) {
+  const Vector3<S> q = q_normalised;
+  return f.base + f.scale * q;
+}
 
 // The screw features of `robot` at its A-pose. Throws InvalidArgument if a curated joint is not
 // revolute or if the shoulders' midpoint coincides with the base (no scale).
-inline ScrewFeatures encode_screw(const CuratedRobot& robot) {
-  const kinematics::Model& model = robot.robot.model;
-  kinematics::Data data(model);
+template <class S>
+ScrewFeaturesTpl<S> encode_screw(const CuratedRobotTpl<S>& robot) {
+  const kinematics::ModelTpl<S>& model = robot.robot.model;
+  kinematics::DataTpl<S> data(model);
   kinematics::fk(model, data, robot.apose);
-  const Eigen::Matrix3d& R = robot.rotation;
-  const auto origin = [&](int body) -> Eigen::Vector3d {
+  const Matrix3<S>& R = robot.rotation;
+  const auto origin = [&](int body) -> Vector3<S> {
     return R * data.frame_pose[robot.robot.bodies[body].frame].p;
   };
-  ScrewFeatures f;
+  ScrewFeaturesTpl<S> f;
   f.base = origin(robot.base_body);
   for (Side side : {Side::left, Side::right}) {  // the hand point: curation's hand_point on the hand body
-    const SE3& H = data.frame_pose[robot.robot.bodies[robot.hand_body[int(side)]].frame];
-    f.hand[int(side)] = R * H.act(robot.curation.arms[int(side)].hand_point) - f.base;
+    const SE3Tpl<S>& H = data.frame_pose[robot.robot.bodies[robot.hand_body[int(side)]].frame];
+    const Vector3<S> hand_point = robot.curation.arms[int(side)].hand_point.template cast<S>();
+    f.hand[int(side)] = R * H.act(hand_point) - f.base;
   }
 
   // Pass 1, in metres (base-relative): the curated joints.
@@ -77,8 +89,8 @@ inline ScrewFeatures encode_screw(const CuratedRobot& robot) {
     if (model.joint(j).type != kinematics::JointType::revolute)
       throw InvalidArgument("curation of '" + robot.curation.robot + "': joint '" + model.joint(j).name +
                             "' is not revolute (the screw representation holds revolute joints only)");
-    const Eigen::Vector3d w = R * data.axis.col(j);
-    if (w.norm() < extraction_threshold) continue;
+    const Vector3<S> w = R * data.axis.col(j);
+    if (w.norm() < S(extraction_threshold)) continue;
     f.slots.col(s) << w, R * data.anchor.col(j) - f.base;
     f.valid[s] = true;
   }
@@ -88,38 +100,40 @@ inline ScrewFeatures encode_screw(const CuratedRobot& robot) {
     for (Side side : {Side::left, Side::right}) {
       if (!is_arm_group(g) && side == Side::left) continue;
       const int first = full_offset(g, side), n = slot_count(g);
-      Eigen::Vector3d fill = Eigen::Vector3d::Zero();
+      Vector3<S> fill = Vector3<S>::Zero();
       int count = 0;
       for (int s = first; s < first + n; ++s)
-        if (f.valid[s]) fill += f.slots.col(s).tail<3>(), ++count;
-      if (count > 0) fill /= double(count);
+        if (f.valid[s]) fill += f.slots.col(s).template tail<3>(), ++count;
+      if (count > 0) fill /= S(count);
       else if (g == Group::wrist) fill = f.hand[int(side)];              // the virtual wrist
       else if (g != Group::torso) fill = group_point(f, parent_group(g), side);
       // (an empty torso inherits the base: zero)
       for (int s = first; s < first + n; ++s)
-        if (!f.valid[s]) f.slots.col(s) << 0, 0, 0, fill;
+        if (!f.valid[s]) f.slots.col(s) << S(0), S(0), S(0), fill;
     }
   }
   // Normalise by the distance from the base to the shoulders' midpoint.
-  const Eigen::Vector3d mid = 0.5 * (group_point(f, Group::shoulder, Side::left) + group_point(f, Group::shoulder, Side::right));
+  const Vector3<S> mid = S(0.5) * (group_point(f, Group::shoulder, Side::left) + group_point(f, Group::shoulder, Side::right));
   f.scale = mid.norm();
-  if (!(f.scale > 1e-6))
+  if (!(f.scale > S(1e-6)))
     throw InvalidArgument("curation of '" + robot.curation.robot +
                           "': the shoulders' midpoint coincides with the base, so there is no scale (expected a distance > 1 µm)");
-  f.slots.bottomRows<3>() /= f.scale;
-  for (Eigen::Vector3d& h : f.hand) h /= f.scale;
+  f.slots.template bottomRows<3>() /= f.scale;
+  for (Vector3<S>& h : f.hand) h /= f.scale;
   return f;
 }
 
 // The 180-D vector: the 30 full-layout slots in order, each (ωx ωy ωz qx qy qz).
-inline FullScrewVector full_vector(const ScrewFeatures& f) {
-  return Eigen::Map<const FullScrewVector>(f.slots.data());
+template <class S>
+FullScrewVectorTpl<S> full_vector(const ScrewFeaturesTpl<S>& f) {
+  return Eigen::Map<const FullScrewVectorTpl<S>>(f.slots.data());
 }
 
 // The 120-D vector of the paper: torso, neck and the right arm (half-layout order).
-inline ScrewVector half_vector(const ScrewFeatures& f) {
-  ScrewVector x;
-  for (int h = 0; h < half_slots; ++h) x.segment<6>(6 * h) = f.slots.col(full_of_half(h));
+template <class S>
+ScrewVectorTpl<S> half_vector(const ScrewFeaturesTpl<S>& f) {
+  ScrewVectorTpl<S> x;
+  for (int h = 0; h < half_slots; ++h) x.template segment<6>(6 * h) = f.slots.col(full_of_half(h));
   return x;
 }
 

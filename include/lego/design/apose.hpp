@@ -22,7 +22,7 @@
 
 #include "lego/core/rng.hpp"
 #include "lego/core/scalar.hpp"
-#include "lego/design/curation.hpp"
+#include "lego/design/detail/curated_robot.hpp"
 #include "lego/kinematics/ik.hpp"
 
 namespace lego::design {

@@ -23,7 +23,7 @@
 #include <vector>
 
 #include "lego/design/apose.hpp"
-#include "lego/design/curation.hpp"
+#include "lego/design/detail/curated_robot.hpp"
 
 namespace lego::design {
 

@@ -14,8 +14,7 @@
 #include "lego/core/error.hpp"
 #include "lego/core/scalar.hpp"
 #include "lego/core/types.hpp"
-#include "lego/design/mirror.hpp"
-#include "lego/design/screw_features.hpp"
+#include "lego/design/detail/reflection.hpp"
 #include "lego/design/taxonomy.hpp"
 #include "lego/kinematics/model.hpp"
 

@@ -2,44 +2,17 @@
 // Mirroring across the sagittal plane y = 0 (paper App. B.3): the left arm of every decoded design
 // is the reflection of its right arm. A screw slot reflects by negating the y of ω and of q; a DH
 // slot by negating θ and α (exact relative to a reflected attachment frame: see dh_features.hpp).
+// The reflections themselves are in design/detail/reflection.hpp; this header adds how far a robot's
+// arms are from each other's mirror image.
 #include <algorithm>
 
 #include <Eigen/Core>
 
 #include "lego/core/types.hpp"
+#include "lego/design/detail/reflection.hpp"
 #include "lego/design/screw_features.hpp"
 
 namespace lego::design {
-
-// The reflection of a point or an axis (a 3-vector) across y = 0.
-template <class D>
-Vector3<typename D::Scalar> mirror_point(const Eigen::MatrixBase<D>& point) {
-  const Vector3<typename D::Scalar> v = point;
-  return Vector3<typename D::Scalar>(v.x(), -v.y(), v.z());
-}
-
-// The screw slot (ωx ωy ωz qx qy qz) reflected across y = 0.
-template <class D>
-Vector6<typename D::Scalar> mirror_screw_slot(const Eigen::MatrixBase<D>& s) {
-  Vector6<typename D::Scalar> m = s;
-  m[1] = -m[1];
-  m[4] = -m[4];
-  return m;
-}
-
-// The DH slot (θ, d, a, α, τ) of the reflected chain: rotations reverse sense, lengths stay.
-template <class D>
-Eigen::Matrix<typename D::Scalar, 5, 1> mirror_dh_slot(const Eigen::MatrixBase<D>& s) {
-  Eigen::Matrix<typename D::Scalar, 5, 1> m = s;
-  m[0] = -m[0];
-  m[3] = -m[3];
-  return m;
-}
-
-// The rotation by θ about the reflected axis equals the reflection of the rotation by −θ about the
-// axis: a mirrored joint driven by −θ reproduces the mirror image of the original driven by θ.
-template <class S>
-S mirror_angle(S theta) { return -theta; }
 
 // How far a robot's real left arm is from the mirror image of its right arm: the largest distance
 // (metres) between the left shoulder, elbow and wrist points and the mirrored right ones, at the A-pose.

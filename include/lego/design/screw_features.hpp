@@ -10,7 +10,7 @@
 #include <Eigen/Core>
 
 #include "lego/core/error.hpp"
-#include "lego/design/curation.hpp"
+#include "lego/design/detail/curated_robot.hpp"
 #include "lego/design/taxonomy.hpp"
 #include "lego/kinematics/data.hpp"
 #include "lego/kinematics/fk.hpp"
@@ -24,13 +24,6 @@ template <class Scalar> using ScrewVectorTpl = Eigen::Matrix<Scalar, screw_featu
 template <class Scalar> using FullScrewVectorTpl = Eigen::Matrix<Scalar, full_slots * screw_values_per_slot, 1>;  // 180
 using ScrewVector = ScrewVectorTpl<double>;
 using FullScrewVector = FullScrewVectorTpl<double>;
-
-// The group kind of full-layout slot s (torso 0–5, neck 6–9, left arm 10–19, right arm 20–29).
-constexpr Group full_group(int s) { return half_group(s < half_slots ? s : s - (half_slots - half_offset(Group::girdle))); }
-// The side of full-layout slot s (centre slots report right: they are not mirrored).
-constexpr Side full_side(int s) { return s >= half_offset(Group::girdle) && s < half_slots ? Side::left : Side::right; }
-// The full-layout slot of half-layout slot h (the right arm for arm slots).
-constexpr int full_of_half(int h) { return h < half_offset(Group::girdle) ? h : h + (half_slots - half_offset(Group::girdle)); }
 
 // A curated robot's slots at its A-pose, normalised. q_canonical (m) = base + scale · q.
 template <class Scalar>

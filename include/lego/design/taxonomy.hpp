@@ -65,6 +65,13 @@ constexpr Group half_group(int s) {
   return Group(k);
 }
 
+// The group kind of full-layout slot s (torso 0–5, neck 6–9, left arm 10–19, right arm 20–29).
+constexpr Group full_group(int s) { return half_group(s < half_slots ? s : s - (half_slots - half_offset(Group::girdle))); }
+// The side of full-layout slot s (centre slots report right: they are not mirrored).
+constexpr Side full_side(int s) { return s >= half_offset(Group::girdle) && s < half_slots ? Side::left : Side::right; }
+// The full-layout slot of half-layout slot h (the right arm for arm slots).
+constexpr int full_of_half(int h) { return h < half_offset(Group::girdle) ? h : h + (half_slots - half_offset(Group::girdle)); }
+
 constexpr std::string_view group_name(Group g) {
   constexpr std::string_view names[num_group_kinds] = {"torso", "neck", "girdle", "shoulder",
                                                        "upper_arm", "elbow", "forearm", "wrist"};

@@ -128,6 +128,28 @@ BOOST_AUTO_TEST_CASE(apose_of_the_toy_is_the_closed_form) {
   BOOST_TEST(a.points[0].wrist.isApprox(Eigen::Vector3d(0, 0.2 + 0.55 * 0.5, 1 - 0.55 * std::sqrt(3.0) / 2), 1e-6));
 }
 
+// The A-pose rule and the automatic curator are generic on the scalar: the toy read in float curates
+// as in double and reaches the closed form to float precision.
+BOOST_AUTO_TEST_CASE(apose_of_the_toy_in_float) {
+  const lego::io::RobotTpl<float> robot = lego::io::parse_urdf<float>(toy_urdf, "toy.urdf");
+  BOOST_TEST(write_curation(propose_curation(robot, "toy", "toy.urdf")) == write_curation(propose_curation(toy(), "toy", "toy.urdf")));
+  Curation c = parse_text(toy_curation);
+  c.rotation_rpy.setZero();
+  c.arms[0].hand_point.setZero();
+  c.pose.clear();
+  const CuratedRobotTpl<float> r = resolve(c, robot);
+  AposeOptionsTpl<float> options;
+  options.tolerance = 1e-5f;  // metres: float FK carries ~1e-7
+  const AposeTpl<float> a = solve_apose(r, options);
+  const lego::kinematics::ModelTpl<float>& m = r.robot.model;
+  BOOST_TEST(double(a.q[m.find_joint("l_shoulder_roll")]) == lego::deg2rad(30.0), boost::test_tools::tolerance(1e-4));
+  BOOST_TEST(double(a.q[m.find_joint("r_shoulder_roll")]) == -lego::deg2rad(30.0), boost::test_tools::tolerance(1e-4));
+  BOOST_TEST(std::abs(a.q[m.find_joint("l_shoulder_pitch")]) < 1e-4f);
+  BOOST_TEST(std::abs(a.q[m.find_joint("l_elbow")]) < 1e-4f);
+  for (const AposeArmResidualTpl<float>& e : a.arms) BOOST_TEST(e.worst() < 1e-4f);
+  BOOST_TEST(apose_entries(r, a.q).size() == 6u);
+}
+
 // ---- every committed robot ----
 
 namespace {

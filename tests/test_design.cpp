@@ -735,3 +735,86 @@ BOOST_AUTO_TEST_CASE(asymmetry_report_matches_the_robots) {
 }
 
 BOOST_AUTO_TEST_SUITE_END()
+
+// ---------------------------------------------------------------------------------------------
+// The layer is generic on the scalar: every template compiles for float, and a robot encoded and
+// decoded in float agrees with double to a few hundred float epsilons.
+namespace lego::design {
+template struct CuratedRobotTpl<float>;
+template struct ScrewFeaturesTpl<float>;
+template struct DhFeaturesTpl<float>;
+template struct DecodedDesignTpl<float>;
+template struct BodySlotsTpl<float>;
+template ScrewFeaturesTpl<float> encode_screw(const CuratedRobotTpl<float>&);
+template DecodedDesignTpl<float> decode_screw(const Eigen::MatrixBase<ScrewVectorTpl<float>>&);
+template int screw_n_tot(const Eigen::MatrixBase<ScrewVectorTpl<float>>&);
+template DhFeaturesTpl<float> encode_dh(const ScrewFeaturesTpl<float>&, const DhOptionsTpl<float>&);
+template DecodedDesignTpl<float> decode_dh(const Eigen::MatrixBase<DhVectorTpl<float>>&, const DhOptionsTpl<float>&);
+template int dh_n_tot(const Eigen::MatrixBase<DhVectorTpl<float>>&);
+template float arm_asymmetry(const ScrewFeaturesTpl<float>&);
+template float structural_asymmetry(const CuratedRobotTpl<float>&);
+template std::vector<CuratedRobotTpl<float>> load_curated_robots<float>(const std::string&, const std::string&);
+}  // namespace lego::design
+
+namespace {
+// A curated robot in another scalar: its model and bodies cast, then resolved again (the design layer
+// reads neither the joints' sources nor mimics, so those stay empty).
+template <class T>
+CuratedRobotTpl<T> cast_robot(const CuratedRobot& r) {
+  io::RobotTpl<T> robot;
+  robot.name = r.robot.name;
+  robot.file = r.robot.file;
+  robot.model = r.robot.model.cast<T>();
+  for (const io::Body& b : r.robot.bodies)
+    robot.bodies.push_back({b.name, b.parent, b.pose.cast<T>(), b.joints, b.carrier, b.frame, b.line});
+  robot.base_body = r.robot.base_body;
+  return resolve(r.curation, std::move(robot));
+}
+
+template <class A, class B>
+double max_difference(const Eigen::MatrixBase<A>& a, const Eigen::MatrixBase<B>& b) {
+  return (a.template cast<double>() - b.template cast<double>()).cwiseAbs().maxCoeff();
+}
+}  // namespace
+
+BOOST_AUTO_TEST_SUITE(scalar)
+
+BOOST_AUTO_TEST_CASE(float_encodes_and_decodes_as_double) {
+  const double tolerance = 200 * double(ScalarTraits<float>::epsilon());
+  Rng rng(31);
+  double worst_features = 0, worst_model = 0;
+  for (int i = 0; i < 30; ++i) {
+    const CuratedRobot r = synthetic_robot(random_spec(rng), rng);
+    const CuratedRobotTpl<float> rf = cast_robot<float>(r);
+    BOOST_TEST(max_difference(rf.apose, r.apose) < tolerance);
+    const ScrewFeatures f = encode_screw(r);
+    const ScrewFeaturesTpl<float> ff = encode_screw(rf);
+    BOOST_TEST((ff.valid == f.valid));
+    BOOST_TEST(std::abs(double(ff.scale) - f.scale) < tolerance * f.scale);
+    worst_features = std::max({worst_features, max_difference(ff.slots, f.slots), max_difference(ff.hand[0], f.hand[0]),
+                               max_difference(ff.hand[1], f.hand[1])});
+    const DecodedDesign d = decode_screw(half_vector(f));
+    const DecodedDesignTpl<float> df = decode_screw(half_vector(ff));
+    BOOST_TEST(df.n_tot == d.n_tot);
+    BOOST_TEST((df.joint_of_slot == d.joint_of_slot));
+    BOOST_REQUIRE(df.model.num_joints() == d.model.num_joints());
+    BOOST_REQUIRE(df.model.num_frames() == d.model.num_frames());
+    // The decoded models move alike: forward kinematics at a random configuration.
+    Eigen::VectorXd theta(d.model.num_joints());
+    for (int j = 0; j < theta.size(); ++j) theta[j] = rng.uniform(-1, 1);
+    kinematics::Data data(d.model);
+    kinematics::DataTpl<float> data_f(df.model);
+    kinematics::fk(d.model, data, theta);
+    kinematics::fk(df.model, data_f, theta.cast<float>());
+    worst_model = std::max({worst_model, max_difference(data_f.axis, data.axis), max_difference(data_f.anchor, data.anchor)});
+    for (int k = 0; k < d.model.num_frames(); ++k) {
+      BOOST_TEST(df.model.frame(k).name == d.model.frame(k).name);
+      worst_model = std::max(worst_model, max_difference(data_f.frame_pose[k].p, data.frame_pose[k].p));
+    }
+  }
+  BOOST_TEST_MESSAGE("float against double on 30 synthetic robots: features " << worst_features << ", decoded FK " << worst_model);
+  BOOST_TEST(worst_features < tolerance);
+  BOOST_TEST(worst_model < tolerance);
+}
+
+BOOST_AUTO_TEST_SUITE_END()

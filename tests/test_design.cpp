@@ -3,6 +3,8 @@
 // loaded model, only the curated joints moving), never the decoder: a decoded design must move its
 // shoulders, elbows and wrists exactly as the robot it came from.
 #define BOOST_TEST_MODULE design
+#include <Eigen/Core>
+#include <unsupported/Eigen/AutoDiff>
 #include <boost/test/unit_test.hpp>
 
 #include <cmath>
@@ -737,8 +739,9 @@ BOOST_AUTO_TEST_CASE(asymmetry_report_matches_the_robots) {
 BOOST_AUTO_TEST_SUITE_END()
 
 // ---------------------------------------------------------------------------------------------
-// The layer is generic on the scalar: every template compiles for float, and a robot encoded and
-// decoded in float agrees with double to a few hundred float epsilons.
+// The layer is generic on the scalar: every template compiles for float, a robot encoded and decoded
+// in float agrees with double to a few hundred float epsilons, and the decoder differentiates with
+// Eigen::AutoDiffScalar.
 namespace lego::design {
 template struct CuratedRobotTpl<float>;
 template struct ScrewFeaturesTpl<float>;
@@ -815,6 +818,53 @@ BOOST_AUTO_TEST_CASE(float_encodes_and_decodes_as_double) {
   BOOST_TEST_MESSAGE("float against double on 30 synthetic robots: features " << worst_features << ", decoded FK " << worst_model);
   BOOST_TEST(worst_features < tolerance);
   BOOST_TEST(worst_model < tolerance);
+}
+
+// The point of generic code: the gradient of a decoded design's motion with respect to the design
+// vector, by automatic differentiation through decode_screw and forward kinematics, equals central
+// differences of the double decoder.
+BOOST_AUTO_TEST_CASE(autodiff_differentiates_the_decoder) {
+  using AD = Eigen::AutoDiffScalar<Eigen::VectorXd>;
+  Rng rng(41);
+  const CuratedRobot r = synthetic_robot(random_spec(rng), rng);
+  const ScrewVector x = half_vector(encode_screw(r));
+  ScrewVectorTpl<AD> xa;
+  for (int i = 0; i < screw_features; ++i) xa[i] = AD(x[i], screw_features, i);
+  const DecodedDesign d = decode_screw(x);
+  const DecodedDesignTpl<AD> da = decode_screw(xa);
+  BOOST_REQUIRE(da.n_tot == d.n_tot);
+  Eigen::VectorXd theta(d.model.num_joints());
+  for (int j = 0; j < theta.size(); ++j) theta[j] = rng.uniform(-1, 1);
+  kinematics::DataTpl<AD> data_a(da.model);
+  kinematics::fk(da.model, data_a, theta.cast<AD>());
+  // Every JOI frame's position at theta, as a function of x.
+  auto joi = [&](const ScrewVector& v) {
+    const DecodedDesign dv = decode_screw(v);
+    kinematics::Data data(dv.model);
+    kinematics::fk(dv.model, data, theta);
+    Eigen::Matrix<double, 18, 1> p;
+    for (int k = 0; k < 6; ++k) p.segment<3>(3 * k) = data.frame_pose[dv.model.find_frame(std::string(joi_frames[k]))].p;
+    return p;
+  };
+  const Eigen::Matrix<double, 18, 1> p0 = joi(x);
+  double worst_value = 0, worst_gradient = 0;
+  const double h = 1e-6;
+  for (int i = 0; i < screw_features; ++i) {
+    ScrewVector plus = x, minus = x;
+    plus[i] += h;
+    minus[i] -= h;
+    const Eigen::Matrix<double, 18, 1> fd = (joi(plus) - joi(minus)) / (2 * h);
+    for (int k = 0; k < 6; ++k) {
+      const Vector3<AD>& p = data_a.frame_pose[da.model.find_frame(std::string(joi_frames[k]))].p;
+      for (int c = 0; c < 3; ++c) {
+        if (i == 0) worst_value = std::max(worst_value, std::abs(p[c].value() - p0[3 * k + c]));
+        worst_gradient = std::max(worst_gradient, std::abs(p[c].derivatives()[i] - fd[3 * k + c]));
+      }
+    }
+  }
+  BOOST_TEST_MESSAGE("autodiff through decode_screw and fk: value " << worst_value << ", gradient vs central differences " << worst_gradient);
+  BOOST_TEST(worst_value < 1e-12);
+  BOOST_TEST(worst_gradient < 1e-6);
 }
 
 BOOST_AUTO_TEST_SUITE_END()

@@ -24,6 +24,7 @@
 
 #include "lego/design/apose.hpp"
 #include "lego/design/detail/curated_robot.hpp"
+#include "lego/design/detail/curation_file.hpp"
 
 namespace lego::design {
 

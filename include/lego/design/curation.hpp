@@ -4,20 +4,23 @@
 // small XML file per robot (data/curation/<id>.xml, format in docs/design.md) and resolved against
 // the loaded robot file into slot → joint indices.
 //
-// The format, CuratedRobotTpl and resolve() live in design/detail/curated_robot.hpp (no robot-file
-// readers); this header adds loading every curated robot of a data tree.
+// CuratedRobotTpl and resolve() live in design/detail/curated_robot.hpp, the file format in
+// design/detail/curation_file.hpp (neither reads robot files); this header adds loading every
+// curated robot of a data tree.
 #include <algorithm>
 #include <filesystem>
 #include <string>
 #include <vector>
 
-#include "lego/design/detail/curated_robot.hpp"
+#include "lego/design/detail/curation_file.hpp"
 #include "lego/io/load_robot.hpp"
 
 namespace lego::design {
 
 // The curation files (*.xml) of a directory, sorted by name; none when the directory does not exist.
-inline std::vector<std::string> curation_files(const std::string& dir) {
+// (A template only so that it compiles when called, as in design/detail/curation_file.hpp.)
+template <class = void>
+std::vector<std::string> curation_files(const std::string& dir) {
   std::vector<std::string> files;
   if (!std::filesystem::is_directory(dir)) return files;
   for (const auto& e : std::filesystem::directory_iterator(dir))

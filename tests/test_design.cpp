@@ -34,11 +34,11 @@ namespace {
 
 Vector3d random_unit(Rng& rng) {
   Vector3d v;
-  do v = Vector3d(rng.normal(), rng.normal(), rng.normal());
+  do v = Vector3d{rng.normal(), rng.normal(), rng.normal()};
   while (v.norm() < 1e-3);
   return v.normalized();
 }
-Vector3d jitter(Rng& rng, double r) { return Vector3d(rng.uniform(-r, r), rng.uniform(-r, r), rng.uniform(-r, r)); }
+Vector3d jitter(Rng& rng, double r) { return Vector3d{rng.uniform(-r, r), rng.uniform(-r, r), rng.uniform(-r, r)}; }
 
 // ---------------------------------------------------------------------------------------------
 // A synthetic humanoid: a leg branch (never curated), a torso chain, a neck, two arms with random
@@ -56,7 +56,7 @@ SyntheticSpec random_spec(Rng& rng) {
   SyntheticSpec s;
   for (int k = 0; k < num_group_kinds; ++k) s.count[k] = int(rng.below(std::uint64_t(slot_count(Group(k)) + 1)));
   s.count[int(Group::shoulder)] = std::max(1, s.count[int(Group::shoulder)]);  // robots have shoulders
-  if (rng.uniform() < 0.3) s.rotation_rpy = Vector3d(rng.uniform(-3, 3), rng.uniform(-3, 3), rng.uniform(-3, 3));
+  if (rng.uniform() < 0.3) s.rotation_rpy = Vector3d{rng.uniform(-3, 3), rng.uniform(-3, 3), rng.uniform(-3, 3)};
   if (rng.uniform() < 0.3) s.hand_point = jitter(rng, 0.05);
   return s;
 }

@@ -88,14 +88,14 @@ BOOST_AUTO_TEST_CASE(random_membership_matches_an_independent_hull) {
     Eigen::MatrixXd Z(2, N);
     std::vector<Eigen::Vector2d> pts;
     for (int i = 0; i < N; ++i) {
-      Z.col(i) = Eigen::Vector2d(rng.normal(), rng.normal());
+      Z.col(i) = Eigen::Vector2d{rng.normal(), rng.normal()};
       pts.push_back(Z.col(i));
     }
     const auto facets = convex_hull_facets(Z);
     const auto chain = monotone_chain(pts);
     BOOST_TEST(facets.size() == chain.size());  // general position: one facet per hull edge
     for (int s = 0; s < 500; ++s) {
-      const Eigen::Vector2d z(3 * rng.uniform(-1, 1), 3 * rng.uniform(-1, 1));
+      const Eigen::Vector2d z{3 * rng.uniform(-1, 1), 3 * rng.uniform(-1, 1)};
       BOOST_TEST(in_hull(facets, z, 1e-12) == inside_ccw_polygon(chain, z));
     }
     for (int i = 0; i < N; ++i) BOOST_TEST(in_hull(facets, Z.col(i), 1e-9));  // every point is in its hull

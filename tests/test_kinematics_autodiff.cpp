@@ -224,7 +224,7 @@ BOOST_AUTO_TEST_CASE(ik_cost_for_float_and_autodiff) {
     const Eigen::VectorXd q = random_configuration(model, rng);
     std::vector<IkTarget> targets;
     for (int f = 0; f < model.num_frames(); ++f)
-      targets.push_back({f, Eigen::Vector3d(rng.normal(), rng.normal(), rng.normal()), rng.uniform(0.1, 2.0)});
+      targets.push_back({f, Eigen::Vector3d{rng.normal(), rng.normal(), rng.normal()}, rng.uniform(0.1, 2.0)});
     std::vector<IkTargetTpl<float>> targets_f;
     std::vector<IkTargetTpl<AD>> targets_ad;
     for (const IkTarget& t : targets) {
@@ -307,7 +307,7 @@ BOOST_AUTO_TEST_CASE(screw_exp_for_float_and_autodiff) {
   for (int i = 0; i < 200; ++i) angles.push_back(rng.uniform(-6, 6));
   for (const double theta : angles) {
     const Eigen::Vector3d w = lego::testing::random_unit(rng);
-    const Eigen::Vector3d q(rng.normal(), rng.normal(), rng.normal());
+    const Eigen::Vector3d q{rng.normal(), rng.normal(), rng.normal()};
     const double h = rng.uniform(-0.5, 0.5);
     const SE3 T = screw::exp(w, q, h, theta);
     const SE3Tpl<float> Tf = screw::exp(w.cast<float>().eval(), q.cast<float>().eval(), float(h), float(theta));

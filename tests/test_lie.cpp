@@ -15,12 +15,12 @@ S tol() { return std::is_same_v<S, float> ? S(2e-5) : S(1e-12); }
 
 template <class S>
 Vector3<S> random_vector(Rng& rng, double scale = 1) {
-  return (scale * Eigen::Vector3d(rng.normal(), rng.normal(), rng.normal())).cast<S>();
+  return (scale * Eigen::Vector3d{rng.normal(), rng.normal(), rng.normal()}).cast<S>();
 }
 
 template <class S>
 Matrix3<S> random_rotation(Rng& rng) {
-  return Eigen::Quaterniond(rng.normal(), rng.normal(), rng.normal(), rng.normal()).normalized()
+  return Eigen::Quaterniond{rng.normal(), rng.normal(), rng.normal(), rng.normal()}.normalized()
       .toRotationMatrix().cast<S>();
 }
 
@@ -178,12 +178,12 @@ BOOST_AUTO_TEST_CASE(modern_robotics_fkin_space_and_jacobian_space) {
 BOOST_AUTO_TEST_CASE_TEMPLATE(se3_properties, S, Scalars) {
   Rng rng(4);
   for (int i = 0; i < 300; ++i) {
-    const SE3Tpl<S> T(random_rotation<S>(rng), random_vector<S>(rng));
+    const SE3Tpl<S> T{random_rotation<S>(rng), random_vector<S>(rng)};
     Vector6<S> xi;
     xi << random_vector<S>(rng), random_vector<S>(rng);
     // Inverse and composition.
     BOOST_TEST(((T * T.inverse()).matrix() - Matrix4<S>::Identity()).norm() < 10 * tol<S>());
-    const SE3Tpl<S> U(random_rotation<S>(rng), random_vector<S>(rng));
+    const SE3Tpl<S> U{random_rotation<S>(rng), random_vector<S>(rng)};
     BOOST_TEST(((T * U).matrix() - T.matrix() * U.matrix()).norm() < 10 * tol<S>());
     BOOST_TEST((T.inverse().matrix() - T.matrix().inverse()).norm() < 100 * tol<S>());
     // Ad_T ξ^ = T ξ^ T⁻¹, and exp(Ad_T ξ) = T exp(ξ) T⁻¹.

@@ -37,7 +37,7 @@ Matrix3X<S> random_points(Rng& rng, int n, double half_width = 1.0) {
 
 template <class S>
 Matrix3<S> random_rotation(Rng& rng) {
-  Vector3<S> axis(S(rng.normal()), S(rng.normal()), S(rng.normal()));
+  Vector3<S> axis{S(rng.normal()), S(rng.normal()), S(rng.normal())};
   axis.normalize();
   return Eigen::AngleAxis<S>(S(rng.uniform(-3.1, 3.1)), axis).toRotationMatrix();
 }
@@ -64,7 +64,7 @@ BOOST_AUTO_TEST_CASE_TEMPLATE(similar_copy_is_recovered_and_has_zero_pa_mpjpe, S
     const Matrix3X<S> X = random_points<S>(rng, 7);
     const Matrix3<S> R = random_rotation<S>(rng);
     const S s = S(rng.uniform(0.2, 5.0));
-    const Vector3<S> t(S(rng.uniform(-3, 3)), S(rng.uniform(-3, 3)), S(rng.uniform(-3, 3)));
+    const Vector3<S> t{S(rng.uniform(-3, 3)), S(rng.uniform(-3, 3)), S(rng.uniform(-3, 3))};
     Matrix3X<S> Y(3, 7);
     for (int i = 0; i < 7; ++i) Y.col(i) = s * R * X.col(i) + t;
 
@@ -217,11 +217,11 @@ BOOST_AUTO_TEST_CASE(alignment_is_a_least_squares_minimum) {
     for (int k = 0; k < 40; ++k) {
       const double h = 1e-3;
       const Matrix3<double> dR =
-          Eigen::AngleAxisd(h * rng.uniform(0.2, 1.0),
-                            Vector3<double>(rng.normal(), rng.normal(), rng.normal()).normalized())
+          Eigen::AngleAxisd{h * rng.uniform(0.2, 1.0),
+                            Vector3<double>{rng.normal(), rng.normal(), rng.normal()}.normalized()}
               .toRotationMatrix();
       const double ds = h * rng.uniform(-1, 1);
-      const Vector3<double> dt(h * rng.normal(), h * rng.normal(), h * rng.normal());
+      const Vector3<double> dt{h * rng.normal(), h * rng.normal(), h * rng.normal()};
       BOOST_TEST(sum_squared_residual(sim.scale + ds, dR * sim.rotation, sim.translation + dt, X, Y) >= e0);
     }
   }

@@ -70,15 +70,15 @@ Matrix3X<double> random_points(Rng& rng, int n, double half_width) {
 // mirrored copy (the fix fires and matters).
 Matrix3X<double> partner(Rng& rng, const Matrix3X<double>& X, int kind) {
   if (kind == 0) return random_points(rng, int(X.cols()), 2.0);
-  Vector3<double> axis(rng.normal(), rng.normal(), rng.normal());
+  Vector3<double> axis{rng.normal(), rng.normal(), rng.normal()};
   const Matrix3<double> R = Eigen::AngleAxisd(rng.uniform(-3.1, 3.1), axis.normalized()).toRotationMatrix();
   const double s = rng.uniform(0.3, 3.0);
-  const Vector3<double> t(rng.uniform(-2, 2), rng.uniform(-2, 2), rng.uniform(-2, 2));
+  const Vector3<double> t{rng.uniform(-2, 2), rng.uniform(-2, 2), rng.uniform(-2, 2)};
   Matrix3X<double> Y(3, X.cols());
   for (int i = 0; i < X.cols(); ++i) {
     Vector3<double> x = X.col(i);
     if (kind == 2) x(1) = -x(1);
-    Y.col(i) = s * R * x + t + 0.05 * Vector3<double>(rng.normal(), rng.normal(), rng.normal());
+    Y.col(i) = s * R * x + t + 0.05 * Vector3<double>{rng.normal(), rng.normal(), rng.normal()};
   }
   return Y;
 }

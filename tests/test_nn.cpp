@@ -28,14 +28,12 @@ template struct lego::nn::LatentAugmentationTpl<float>;
 
 namespace {
 
-// The paper's sizes: screw (120) and DH (105) inputs, latent 2 and 3.
-// The sizes lego trains in practice (the LEGO paper's, App. D): 120 or 105 inputs, hidden 64 and 32,
-// latent 2 or 3.
+// The sizes the pipeline trains (the LEGO paper's, App. D; hidden 64 and 32): the screw IsoAE in 2-D
+// and 3-D (120 inputs) and the DH IsoAE in 2-D (105 inputs).
 template <int In, int Latent> using PaperAutoencoder = AutoencoderTpl<double, In, 64, 32, Latent>;
 template <class Scalar, int Latent, int In = 120> using EncoderTpl = MlpTpl<Scalar, In, 64, 32, Latent>;
 template <class Scalar, int Latent, int Out = 120> using DecoderTpl = MlpTpl<Scalar, Latent, 32, 64, Out>;
-using PaperSizes = boost::mpl::list<PaperAutoencoder<120, 2>, PaperAutoencoder<120, 3>, PaperAutoencoder<105, 2>,
-                                    PaperAutoencoder<105, 3>>;
+using PaperSizes = boost::mpl::list<PaperAutoencoder<120, 2>, PaperAutoencoder<120, 3>, PaperAutoencoder<105, 2>>;
 
 // Fourth-order central difference of f along coordinate i of p (p is restored): error O(h⁴) + O(ε/h).
 template <class F>
@@ -404,10 +402,10 @@ BOOST_AUTO_TEST_CASE(last_batch_smaller_and_dh_width_train) {
   opt.epochs = 200;
   opt.iso_weight = 1e-7;
   opt.seed = 1;
-  auto ae = std::make_unique<PaperAutoencoder<105, 3>>();
+  auto ae = std::make_unique<PaperAutoencoder<105, 2>>();
   const TrainHistory h = train(*ae, X, opt);
   BOOST_TEST(h.reconstruction.back() < 0.5 * h.reconstruction.front());
-  const Eigen::Matrix<double, 3, Eigen::Dynamic> Z = ae->encode_columns(X);
+  const Eigen::Matrix<double, 2, Eigen::Dynamic> Z = ae->encode_columns(X);
   BOOST_TEST(Z.allFinite());
   BOOST_TEST(((ae->decode(Z.col(0)) - X.col(0)).squaredNorm() / 105) < h.reconstruction.front());
 }

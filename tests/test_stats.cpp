@@ -56,7 +56,7 @@ BOOST_AUTO_TEST_CASE(kmeans_recovers_separable_clusters) {
   lego::Rng data_rng(7);
   const Eigen::Vector2d centre[3] = {{0, 0}, {10, 0}, {0, 10}};
   Eigen::MatrixXd X(2, 60);
-  for (int i = 0; i < 60; ++i) X.col(i) = centre[i % 3] + 0.5 * Eigen::Vector2d(data_rng.normal(), data_rng.normal());
+  for (int i = 0; i < 60; ++i) X.col(i) = centre[i % 3] + 0.5 * Eigen::Vector2d{data_rng.normal(), data_rng.normal()};
   lego::Rng rng(1);
   const stats::KMeansResult r = stats::kmeans(X, 3, rng);
   for (int i = 3; i < 60; ++i) BOOST_TEST(r.label[std::size_t(i)] == r.label[std::size_t(i % 3)]);

@@ -8,15 +8,18 @@
 
 namespace lego::testing {
 
+// One draw a statement, or draws in a braced list (evaluated in the written order): function
+// arguments and the operands of * are evaluated in an order each compiler picks, and the same seed
+// must give the same model with g++ and clang++.
 inline Eigen::Vector3d random_unit(Rng& rng) {
   Eigen::Vector3d v;
-  do v = Eigen::Vector3d(rng.normal(), rng.normal(), rng.normal());
+  do v = Eigen::Vector3d{rng.normal(), rng.normal(), rng.normal()};
   while (v.norm() < 1e-3);
   return v.normalized();
 }
 
 inline Eigen::Matrix3d random_rotation(Rng& rng) {
-  return Eigen::Quaterniond(rng.normal(), rng.normal(), rng.normal(), rng.normal()).normalized().toRotationMatrix();
+  return Eigen::Quaterniond{rng.normal(), rng.normal(), rng.normal(), rng.normal()}.normalized().toRotationMatrix();
 }
 
 // A tree described the classical way: each body has a parent body, a fixed transform from the parent
@@ -83,7 +86,9 @@ inline BodyTree random_tree(Rng& rng, int n, double prismatic_fraction = 0.1, do
     BodyTree::Body B;
     // Mostly chains, with branches: the parent is the previous body or a random earlier one.
     B.parent = b == 0 ? -1 : (rng.uniform() < 0.7 ? b - 1 : int(rng.below(std::uint64_t(b))));
-    B.local = SE3(random_rotation(rng), reach * rng.uniform() * random_unit(rng));
+    const Eigen::Matrix3d R = random_rotation(rng);
+    const double length = reach * rng.uniform();
+    B.local = SE3(R, length * random_unit(rng));
     B.axis = random_unit(rng);
     B.type = rng.uniform() < prismatic_fraction ? kinematics::JointType::prismatic : kinematics::JointType::revolute;
     B.limited = rng.uniform() < 0.8;
@@ -95,8 +100,11 @@ inline BodyTree random_tree(Rng& rng, int n, double prismatic_fraction = 0.1, do
   std::vector<char> has_child(n, 0);
   for (const auto& B : t.bodies)
     if (B.parent >= 0) has_child[B.parent] = 1;
-  for (int b = 0; b < n; ++b)
-    if (!has_child[b]) t.points.push_back({b, reach * rng.uniform() * random_unit(rng)});
+  for (int b = 0; b < n; ++b) {
+    if (has_child[b]) continue;
+    const double length = reach * rng.uniform();
+    t.points.push_back({b, length * random_unit(rng)});
+  }
   return t;
 }
 

@@ -89,6 +89,13 @@ BOOST_AUTO_TEST_CASE(round_trip_keeps_every_field) {
   BOOST_TEST(b.pose[0].first == "l_elbow");
   BOOST_TEST(b.pose[0].second == -0.5);
   BOOST_TEST(write_curation(b) == write_curation(a));  // the writer is a fixed point
+  // Quotes and apostrophes in text and in attribute values survive the round trip.
+  Curation q = a;
+  q.note = "the robot's \"arm\" & <hand>";
+  q.base = "base \"1\"'s";
+  const Curation r = parse_text(write_curation(q));
+  BOOST_TEST(r.note == q.note);
+  BOOST_TEST(r.base == q.base);
 }
 
 BOOST_AUTO_TEST_CASE(bad_curations_say_what_is_wrong) {

@@ -270,3 +270,18 @@ BOOST_AUTO_TEST_CASE(quaternion_order_is_wxyz) {
   // Not normalised on input: normalised on the way.
   BOOST_TEST((rotation_from_wxyz(2.0, 0.0, 0.0, 0.0) - Eigen::Matrix3d::Identity()).norm() < 1e-15);
 }
+
+BOOST_AUTO_TEST_CASE_TEMPLATE(rpy_is_z_then_y_then_x_fixed_axes, S, Scalars) {
+  // R = Rz(yaw) Ry(pitch) Rx(roll), against the elementary matrices written out.
+  const S r = S(0.3), p = S(-1.1), y = S(2.4);
+  using std::cos;
+  using std::sin;
+  Matrix3<S> Rx, Ry, Rz;
+  Rx << 1, 0, 0, 0, cos(r), -sin(r), 0, sin(r), cos(r);
+  Ry << cos(p), 0, sin(p), 0, 1, 0, -sin(p), 0, cos(p);
+  Rz << cos(y), -sin(y), 0, sin(y), cos(y), 0, 0, 0, 1;
+  BOOST_TEST((rotation_from_rpy(r, p, y) - Rz * Ry * Rx).cwiseAbs().maxCoeff() < 10 * tol<S>());
+  // Roll alone of 90° takes y to z.
+  const Matrix3<S> R = rotation_from_rpy(S(std::acos(-1.0) / 2), S(0), S(0));
+  BOOST_TEST((R * Vector3<S>::UnitY() - Vector3<S>::UnitZ()).norm() < 10 * tol<S>());
+}

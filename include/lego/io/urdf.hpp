@@ -12,6 +12,7 @@
 #include "lego/core/scalar.hpp"
 #include "lego/io/robot.hpp"
 #include "lego/io/xml.hpp"
+#include "lego/lie/so3.hpp"
 
 namespace lego::io {
 
@@ -49,14 +50,12 @@ Vector3<Scalar> vector3(const Element& e, const Attribute& a) {
 // <origin xyz rpy> as a transform (identity when absent).
 template <class Scalar>
 SE3Tpl<Scalar> origin(const Element* o) {
-  using Angle = Eigen::AngleAxis<Scalar>;
-  using V = Vector3<Scalar>;
   SE3Tpl<Scalar> T;
   if (!o) return T;
   if (const Attribute* a = o->attribute("xyz")) T.p = vector3<Scalar>(*o, *a);
   if (const Attribute* a = o->attribute("rpy")) {
-    const V r = vector3<Scalar>(*o, *a);
-    T.R = (Angle(r[2], V::UnitZ()) * Angle(r[1], V::UnitY()) * Angle(r[0], V::UnitX())).toRotationMatrix();
+    const Vector3<Scalar> r = vector3<Scalar>(*o, *a);
+    T.R = rotation_from_rpy(r[0], r[1], r[2]);
   }
   return T;
 }

@@ -165,4 +165,12 @@ Matrix3<Scalar> rotation_from_wxyz(Scalar w, Scalar x, Scalar y, Scalar z) {
   return Eigen::Quaternion<Scalar>(w, x, y, z).normalized().toRotationMatrix();
 }
 
+// The rotation of roll, pitch, yaw (radians) as URDF defines them: R = Rz(yaw) Ry(pitch) Rx(roll).
+template <class Scalar>
+Matrix3<Scalar> rotation_from_rpy(Scalar roll, Scalar pitch, Scalar yaw) {
+  using Angle = Eigen::AngleAxis<Scalar>;
+  using V = Vector3<Scalar>;
+  return (Angle(yaw, V::UnitZ()) * Angle(pitch, V::UnitY()) * Angle(roll, V::UnitX())).toRotationMatrix();
+}
+
 }  // namespace lego

@@ -9,11 +9,11 @@
 #include <vector>
 
 #include <Eigen/Core>
-#include <Eigen/Geometry>
 
 #include "lego/core/types.hpp"
 #include "lego/design/taxonomy.hpp"
 #include "lego/io/robot.hpp"
+#include "lego/lie/so3.hpp"
 
 namespace lego::design {
 
@@ -64,12 +64,10 @@ struct CuratedRobotTpl {
 };
 using CuratedRobot = CuratedRobotTpl<double>;
 
-// The rotation R = Rz(yaw) Ry(pitch) Rx(roll) of a curation's roll, pitch, yaw (file world → canonical).
+// The rotation of a curation's roll, pitch, yaw (file world → canonical frame), in Scalar S.
 template <class S>
 Matrix3<S> curation_rotation(const Eigen::Vector3d& rpy) {
-  using AngleAxis = Eigen::AngleAxis<S>;
-  return (AngleAxis(S(rpy.z()), Vector3<S>::UnitZ()) * AngleAxis(S(rpy.y()), Vector3<S>::UnitY()) *
-          AngleAxis(S(rpy.x()), Vector3<S>::UnitX())).toRotationMatrix();
+  return rotation_from_rpy(S(rpy.x()), S(rpy.y()), S(rpy.z()));
 }
 
 // Resolves names against the robot: slot → joint indices, the A-pose configuration, base and hand

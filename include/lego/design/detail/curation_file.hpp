@@ -12,6 +12,7 @@
 #include "lego/design/detail/curated_robot.hpp"
 #include "lego/design/taxonomy.hpp"
 #include "lego/io/xml.hpp"
+#include "lego/plot/svg.hpp"  // plot::escape: text and double-quoted attribute values
 
 namespace lego::design {
 
@@ -50,23 +51,6 @@ Group group_of(const io::xml::Element& e, bool arm) {
   return g;
 }
 
-// s with the five XML special characters escaped.
-template <class = void>
-std::string escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&apos;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
-
 template <class = void>
 void write_group(std::ostream& out, const char* indent, Group g, const std::vector<std::string>& names) {
   out << indent << "<group name=\"" << group_name(g) << "\"";
@@ -75,7 +59,7 @@ void write_group(std::ostream& out, const char* indent, Group g, const std::vect
     return;
   }
   out << ">";
-  for (const std::string& n : names) out << "<joint name=\"" << escape(n) << "\"/>";
+  for (const std::string& n : names) out << "<joint name=\"" << plot::escape(n) << "\"/>";
   out << "</group>\n";
 }
 }  // namespace detail
@@ -130,16 +114,16 @@ template <class = void>
 std::string write_curation(const Curation& c) {
   std::ostringstream out;
   out.precision(17);
-  out << "<curation robot=\"" << detail::escape(c.robot) << "\" file=\"" << detail::escape(c.file) << "\" base=\""
-      << detail::escape(c.base) << "\"";
+  out << "<curation robot=\"" << plot::escape(c.robot) << "\" file=\"" << plot::escape(c.file) << "\" base=\""
+      << plot::escape(c.base) << "\"";
   if (!c.rotation_rpy.isZero()) out << " rotation=\"" << c.rotation_rpy.x() << " " << c.rotation_rpy.y() << " " << c.rotation_rpy.z() << "\"";
   out << ">\n";
-  if (!c.note.empty()) out << "  <note>" << detail::escape(c.note) << "</note>\n";
+  if (!c.note.empty()) out << "  <note>" << plot::escape(c.note) << "</note>\n";
   detail::write_group(out, "  ", Group::torso, c.torso);
   detail::write_group(out, "  ", Group::neck, c.neck);
   for (Side s : {Side::right, Side::left}) {
     const ArmCuration& arm = c.arms[int(s)];
-    out << "  <arm side=\"" << (s == Side::left ? "left" : "right") << "\" hand=\"" << detail::escape(arm.hand) << "\"";
+    out << "  <arm side=\"" << (s == Side::left ? "left" : "right") << "\" hand=\"" << plot::escape(arm.hand) << "\"";
     if (!arm.hand_point.isZero())
       out << " hand_point=\"" << arm.hand_point.x() << " " << arm.hand_point.y() << " " << arm.hand_point.z() << "\"";
     out << ">\n";
@@ -147,7 +131,7 @@ std::string write_curation(const Curation& c) {
       detail::write_group(out, "    ", Group(k), c.arms[int(s)].group(Group(k)));
     out << "  </arm>\n";
   }
-  for (const auto& [joint, q] : c.pose) out << "  <pose joint=\"" << detail::escape(joint) << "\" q=\"" << q << "\"/>\n";
+  for (const auto& [joint, q] : c.pose) out << "  <pose joint=\"" << plot::escape(joint) << "\" q=\"" << q << "\"/>\n";
   out << "</curation>\n";
   return out.str();
 }

@@ -4,7 +4,7 @@ function(lego_add_example name)
   target_link_libraries(${name} PRIVATE lego::lego)
   target_compile_options(${name} PRIVATE -Wall -Wextra)
   target_compile_definitions(${name} PRIVATE LEGO_SHARED_DATA_DIR="${LEGO_SHARED_DATA_DIR}"
-    LEGO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    LEGO_SOURCE_DIR="${PROJECT_SOURCE_DIR}" LEGO_VERSION="${PROJECT_VERSION}")
 endfunction()
 
 lego_add_example(humanoid_ik)

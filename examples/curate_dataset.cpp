@@ -13,7 +13,9 @@
 #include <string>
 #include <vector>
 
+#include "cli.hpp"
 #include "lego/paper.hpp"
+#include "progress.hpp"
 
 namespace fs = std::filesystem;
 using namespace lego;
@@ -52,27 +54,24 @@ DecodedDesign curated_body(const ScrewFeatures& f) {
   return build_upper_body(body);
 }
 
-void write_file(const fs::path& path, const std::string& text) {
-  fs::create_directories(path.parent_path());
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-  if (!out) throw Error("curate_dataset: cannot write " + path.string());
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
-  fs::path robots = fs::path(LEGO_SHARED_DATA_DIR) / "robots", curation = fs::path(LEGO_SOURCE_DIR) / "data" / "curation",
-           out = LEGO_SOURCE_DIR;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if ((a == "--robots" || a == "--curation" || a == "--out") && i + 1 < argc) {
-      (a == "--robots" ? robots : a == "--curation" ? curation : out) = argv[++i];
-    } else {
-      std::fprintf(stderr, "usage: curate_dataset [--robots DIR] [--curation DIR] [--out DIR]\n");
-      return 2;
-    }
-  }
+  std::string robots_dir = std::string(LEGO_SHARED_DATA_DIR) + "/robots", curation_dir = std::string(LEGO_SOURCE_DIR) + "/data/curation",
+              out_dir = LEGO_SOURCE_DIR;
+  bool quiet = false;
+  lego_examples::cli::Parser p("curate_dataset",
+                               "Curates every robot of ROBOTS.tsv and writes the dataset (data/robots_screw.csv,\n"
+                               "data/robots_dh.csv) and the gallery (docs/robots.md, docs/robots/<id>.svg) under --out.");
+  p.value("--robots", robots_dir, "DIR", "the robot folders (ROBOTS.tsv next to or inside DIR)").defaults("the shared data's robots/");
+  p.value("--curation", curation_dir, "DIR", "the curation files <id>.xml (a robot without one is curated automatically)")
+      .defaults("data/curation of the source tree");
+  p.out(out_dir, "the root data/ and docs/ are written under").defaults("the source tree");
+  p.quiet(quiet);
+  p.parse(argc, argv);
+  const fs::path robots = robots_dir, curation = curation_dir, out = out_dir;
+  using lego_examples::cli::write_file;
+  lego_examples::Progress progress("curate_dataset", quiet);
   try {
     io::CsvTable screw, dh;  // the two feature tables: one row per curated robot
     screw.header = dh.header = {"id"};
@@ -84,7 +83,9 @@ int main(int argc, char** argv) {
     std::vector<ScrewVector> screw_rows;
     std::vector<DhVector> dh_rows;
     std::vector<report::GalleryRow> rows;
-    for (const auto& [id, file] : read_robot_list(robots)) {
+    const auto list = read_robot_list(robots);
+    progress.begin("curating " + std::to_string(list.size()) + " robots");
+    for (const auto& [id, file] : list) {
       report::GalleryRow row;
       row.id = id;
       try {
@@ -123,10 +124,12 @@ int main(int argc, char** argv) {
         dh_rows.push_back(dh_vector(features_dh));
       } catch (const Error& e) {
         row.failure = e.what();
-        std::fprintf(stderr, "curate_dataset: %s: %s\n", id.c_str(), e.what());
+        progress.warn(id + ": " + e.what());
       }
       rows.push_back(std::move(row));
+      progress.update(double(rows.size()) / double(list.size()), id);
     }
+    progress.end();
     dh.ids = screw.ids;
     screw.values.resize(Eigen::Index(screw_rows.size()), design::screw_features);
     dh.values.resize(Eigen::Index(dh_rows.size()), design::dh_features);

@@ -5,10 +5,9 @@
 // propose automatically, correct by hand, re-solve).
 #include <cmath>
 #include <cstdio>
-#include <cstring>
-#include <fstream>
 #include <string>
 
+#include "cli.hpp"
 #include "lego/design/auto_curate.hpp"
 #include "lego/io/load_robot.hpp"
 
@@ -51,28 +50,25 @@ int main(int argc, char** argv) {
   using namespace lego::design;
   std::string file, curation_file, out_file, id;
   Eigen::Vector3d rpy = Eigen::Vector3d::Zero();
-  const char* usage = "usage: curate_robot FILE [--curation CUR.xml] [--write OUT.xml] [--id ID] [--rotation \"R P Y\"]\n";
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if ((a == "--curation" || a == "--write" || a == "--id" || a == "--rotation") && i + 1 < argc) {
-      const std::string v = argv[++i];
-      if (a == "--curation") curation_file = v;
-      else if (a == "--write") out_file = v;
-      else if (a == "--id") id = v;
-      else if (std::sscanf(v.c_str(), "%lf %lf %lf", &rpy.x(), &rpy.y(), &rpy.z()) != 3) {
-        std::fprintf(stderr, "%s", usage);
-        return 2;
-      }
-    } else if (file.empty() && a.rfind("--", 0) != 0) {
-      file = a;
-    } else {
-      std::fprintf(stderr, "%s", usage);
-      return 2;
+  std::string rotation;
+  lego_examples::cli::Parser p("curate_robot",
+                               "Loads a robot file, takes the given curation (else the automatic one), solves the A-pose\n"
+                               "(docs/curation.md) and prints the groups, the pose, the joints of interest and the residuals.");
+  p.positional("FILE", file, "the robot file (MJCF or URDF)").required();
+  p.value("--curation", curation_file, "CUR.xml", "the curation to use").defaults("the automatic curation");
+  p.value("--write", out_file, "OUT.xml", "store the curation with the solved pose (parents created)");
+  p.value("--id", id, "ID", "the robot's id in the written curation").defaults("the folder of FILE");
+  p.value("--rotation", rotation, "\"R P Y\"", "roll, pitch, yaw (rad) from the file's world to x forward, z up").defaults("0 0 0");
+  p.parse(argc, argv);
+  if (!rotation.empty()) {
+    std::size_t at = 0;
+    for (int k = 0; k < 3; ++k) {
+      const std::size_t b = rotation.find_first_not_of(' ', at), e = rotation.find(' ', b);
+      if (b == std::string::npos) p.fail("--rotation expects three numbers \"R P Y\", got '" + rotation + "'");
+      rpy(k) = p.parse_double("--rotation", rotation.substr(b, e == std::string::npos ? e : e - b), -10, 10);
+      at = e == std::string::npos ? rotation.size() : e;
     }
-  }
-  if (file.empty()) {
-    std::fprintf(stderr, "%s", usage);
-    return 2;
+    if (rotation.find_first_not_of(' ', at) != std::string::npos) p.fail("--rotation expects three numbers, got '" + rotation + "'");
   }
   try {
     const lego::io::Robot robot = lego::io::load_robot(file);
@@ -156,9 +152,7 @@ int main(int argc, char** argv) {
       std::printf("automatic curation failed: %s\n", automatic_error.c_str());
     }
     if (!out_file.empty()) {
-      std::ofstream out(out_file);
-      out << write_curation(c);
-      if (!out) throw lego::InvalidArgument("cannot write " + out_file);
+      lego_examples::cli::write_file(out_file, write_curation(c));
       std::printf("wrote %s\n", out_file.c_str());
     }
   } catch (const lego::Error& e) {

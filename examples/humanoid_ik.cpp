@@ -6,6 +6,8 @@
 
 #include <lego/lego.hpp>
 
+#include "cli.hpp"
+
 using namespace lego;
 using namespace lego::kinematics;
 
@@ -41,7 +43,11 @@ Model make_robot() {
 
 }  // namespace
 
-int main() {
+int main(int argc, char** argv) {
+  lego_examples::cli::Parser("humanoid_ik",
+                             "A tour of lego's lower floor: a small humanoid upper body as a screw tree, forward kinematics,\n"
+                             "Jacobians and warm-started DLS IK following a waving wrist (no input files).")
+      .parse(argc, argv);
   const Model model = make_robot();
   Data data(model);
   Eigen::VectorXd q = model.reference_configuration();

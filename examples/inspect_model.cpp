@@ -3,27 +3,21 @@
 // anchor, limits; as a table or as CSV with the header of docs/formats.md. An unlimited joint prints
 // the range its file writes (0 0 when none), as MuJoCo's tables do.
 #include <cstdio>
-#include <cstring>
 #include <string>
 #include <vector>
 
+#include "cli.hpp"
 #include "lego/io/load_robot.hpp"
 
 int main(int argc, char** argv) {
   std::string file;
   bool csv = false;
-  for (int i = 1; i < argc; ++i) {
-    if (std::strcmp(argv[i], "--csv") == 0) csv = true;
-    else if (file.empty()) file = argv[i];
-    else {
-      std::fprintf(stderr, "usage: inspect_model FILE [--csv]\n");
-      return 2;
-    }
-  }
-  if (file.empty()) {
-    std::fprintf(stderr, "usage: inspect_model FILE [--csv]\n");
-    return 2;
-  }
+  lego_examples::cli::Parser p("inspect_model",
+                               "Prints every joint of an MJCF or URDF robot as the file declares it, at its reference\n"
+                               "configuration: world axis, anchor and limits (docs/formats.md).");
+  p.positional("FILE", file, "the robot file (MJCF or URDF)").required();
+  p.flag("--csv", csv, "CSV with the header of docs/formats.md instead of a table");
+  p.parse(argc, argv);
   try {
     const lego::io::Robot robot = lego::io::load_robot(file);
     const std::vector<lego::io::DeclaredJoint> joints = robot.declared_joints();

@@ -4,70 +4,38 @@
 // With --csv the output is exactly "frame,joint,x,y,z" rows; without, a summary and an aligned table.
 #include <algorithm>
 #include <cstdio>
-#include <optional>
+#include <limits>
 #include <string>
-#include <string_view>
 
+#include "cli.hpp"
+#include "lego/core/number.hpp"
 #include "lego/io/bvh.hpp"
 #include "lego/io/bvh_fk.hpp"
-#include "lego/core/number.hpp"
-
-namespace {
-
-const char* const kUsage = "usage: inspect_motion FILE.bvh [--frame K] [--csv] [--scale S]\n";
-
-int fail(const std::string& message) {
-  std::fprintf(stderr, "inspect_motion: %s\n%s", message.c_str(), kUsage);
-  return 1;
-}
-
-}  // namespace
 
 int main(int argc, char** argv) {
   std::string file;
-  std::optional<long long> frame;
+  long long frame = -1;
   bool csv = false;
   double scale = 1.0;
-  for (int i = 1; i < argc; ++i) {
-    const std::string_view a = argv[i];
-    if (a == "--csv") {
-      csv = true;
-    } else if (a == "--frame" || a == "--scale") {
-      if (i + 1 >= argc) return fail(std::string(a) + " needs a value");
-      const std::string_view v = argv[++i];
-      if (a == "--frame") {
-        long long k = 0;
-        if (const char* why = lego::parse_count(v, k))
-          return fail(std::string("--frame '") + std::string(v) + "': " + why);
-        frame = k;
-      } else {
-        if (const char* why = lego::parse_finite_double(v, scale))
-          return fail(std::string("--scale '") + std::string(v) + "': " + why);
-        if (!(scale > 0)) return fail("--scale must be positive");
-      }
-    } else if (a == "-h" || a == "--help") {
-      std::fputs(kUsage, stdout);
-      return 0;
-    } else if (!a.empty() && a[0] == '-') {
-      return fail("unknown option '" + std::string(a) + "'");
-    } else if (file.empty()) {
-      file = std::string(a);
-    } else {
-      return fail("more than one input file");
-    }
-  }
-  if (file.empty()) return fail("no input file");
+  lego_examples::cli::Parser p("inspect_motion",
+                               "Prints the world position of every joint of a BVH motion (End Sites included, named\n"
+                               "\"<parent>_end\"), at every frame or at one, in file units times --scale.");
+  p.positional("FILE.bvh", file, "the motion").required();
+  p.value("--frame", frame, "K", "only frame K (0-based)", 0, std::numeric_limits<long long>::max()).defaults("every frame");
+  p.flag("--csv", csv, "exactly \"frame,joint,x,y,z\" rows instead of a summary and a table");
+  p.value("--scale", scale, "S", "metres (or any unit) per file unit; CMU files: 0.056444", 1e-12, 1e12);
+  p.parse(argc, argv);
 
   try {
     const lego::io::BvhMotion motion = lego::io::load_bvh(file);
-    if (frame && std::size_t(*frame) >= motion.num_frames())
-      return fail("--frame " + std::to_string(*frame) + " is out of range: the motion has " +
-                  std::to_string(motion.num_frames()) + " frames");
+    if (frame >= 0 && std::size_t(frame) >= motion.num_frames())
+      p.fail("--frame " + std::to_string(frame) + " is out of range: the motion has " + std::to_string(motion.num_frames()) +
+             " frames");
     lego::io::BvhFkOptions options;
     options.scale = scale;
     lego::io::BvhPose pose(motion);
-    const std::size_t first = frame ? std::size_t(*frame) : 0;
-    const std::size_t last = frame ? first + 1 : motion.num_frames();
+    const std::size_t first = frame >= 0 ? std::size_t(frame) : 0;
+    const std::size_t last = frame >= 0 ? first + 1 : motion.num_frames();
 
     std::string out;
     if (csv) {

@@ -22,49 +22,45 @@
 #include "cli.hpp"
 #include "doc_block.hpp"
 #include "lego/paper.hpp"
+#include "progress.hpp"
 
 namespace {
 
 using namespace lego;
 namespace fs = std::filesystem;
 
-const char* kUsage =
-    "usage: latent_report [--source DIR] [--out DIR] [--epochs 1000] [--seed S] [--seeds 10] [--threads 2] [--quick]\n";
-
 struct Options {
   std::string source = LEGO_SOURCE_DIR, out;
-  int epochs = -1, seeds = -1, threads = 2;
+  int epochs = 1000, seeds = 10, threads = 2;
   std::uint64_t seed = pipeline::LatentTrainOptions{}.seed;
-  bool quick = false;
+  bool quick = false, quiet = false;
 };
 
 Options parse_arguments(int argc, char** argv) {
   Options o;
-  lego_examples::cli::Arguments args(argc, argv, "latent_report", kUsage);
-  while (args.next()) {
-    const std::string& flag = args.flag();
-    if (flag == "--quick") o.quick = true;
-    else if (flag == "--source") o.source = args.value();
-    else if (flag == "--out") o.out = args.value();
-    else if (flag == "--epochs") o.epochs = int(args.int_value(1, 1000000));
-    else if (flag == "--seeds") o.seeds = int(args.int_value(1, 100));
-    else if (flag == "--threads") o.threads = int(args.int_value(1, 256));
-    else if (flag == "--seed") o.seed = std::uint64_t(args.int_value(0, (1ll << 62)));
-    else args.unknown();
-  }
-  if (o.quick && o.out.empty()) args.bad_argument("--quick needs --out DIR (it must not overwrite the committed docs/latent)");
+  lego_examples::cli::Parser p("latent_report",
+                               "Trains the paper's autoencoders on the committed features and measures what each learned:\n"
+                               "reconstruction, distortion and the decoder's conditioning (docs/latent.md).");
+  p.value("--source", o.source, "DIR", "the source tree (data/robots_*.csv are read from it)").defaults("this build's source tree");
+  p.out(o.out, "where tables.md, the maps and models/ go; the default also rewrites docs/latent.md's block")
+      .defaults("<source>/docs/latent");
+  p.value("--epochs", o.epochs, "N", "training epochs per model (--quick: 100)", 1, 1000000);
+  p.value("--seeds", o.seeds, "N", "replicates per setting (--quick: 1)", 1, 100);
+  p.seed(o.seed, "every model (each derives its own)");
+  p.threads(o.threads);
+  p.flag("--quick", o.quick, "a smoke run: 100 epochs, 1 seed, coarse grids; needs --out");
+  p.quiet(o.quiet);
+  p.parse(argc, argv);
+  if (o.quick && o.out.empty()) p.fail("--quick needs --out DIR (it must not overwrite the committed docs/latent)");
+  if (o.quick && !p.given("--epochs")) o.epochs = 100;
+  if (o.quick && !p.given("--seeds")) o.seeds = 1;
   return o;
 }
 
-void write_file(const fs::path& p, const std::string& text) {
-  std::ofstream out(p, std::ios::binary);
-  out << text;
-  if (!out) throw Error("cannot write '" + p.string() + "'");
-}
+using lego_examples::cli::write_file;
 
 int run(const Options& o) {
-  const auto t_start = std::chrono::steady_clock::now();
-  auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count(); };
+  lego_examples::Progress progress("latent_report", o.quiet);
   const fs::path source(o.source), default_out = source / "docs" / "latent";
   const fs::path out = o.out.empty() ? default_out : fs::path(o.out);
 
@@ -78,17 +74,20 @@ int run(const Options& o) {
   const std::vector<std::string>& ids = screw_table.ids;
 
   pipeline::LatentStudyOptions so;
-  so.epochs = o.epochs > 0 ? o.epochs : o.quick ? 100 : 1000;
-  so.seeds = o.seeds > 0 ? o.seeds : o.quick ? 1 : 10;
+  so.epochs = o.epochs;
+  so.seeds = o.seeds;
   so.seed = o.seed;
   so.grid_2d = o.quick ? 16 : 64;
   so.grid_3d = o.quick ? 6 : 16;
   so.threads = o.threads;
-  so.progress = [&](const std::string& line) { std::fprintf(stderr, "[%6.1f s] %s\n", elapsed(), line.c_str()); };
-  std::fprintf(stderr, "latent_report: %zu robots; training the 4 models of train_latent_models (%d epochs)\n", ids.size(), so.epochs);
+  so.progress = [&](double fraction, const std::string& line) { progress.update(fraction, line); };
+  progress.note(std::to_string(ids.size()) + " robots; " + std::to_string(so.epochs) + " epochs, " + std::to_string(so.seeds) +
+                " seeds per setting");
+  progress.begin("training");
   const pipeline::LatentStudy study = pipeline::run_latent_study(screw, dh, so);
+  progress.end();
 
-  fs::create_directories(out / "models");
+  lego_examples::cli::make_output_directory(out / "models");
   study.paper->screw_isoae.save_file((out / "models" / "screw_isoae_2d.txt").string());
   study.paper->screw_ae.save_file((out / "models" / "screw_ae_2d.txt").string());
   study.paper->screw_isoae_3d.save_file((out / "models" / "screw_isoae_3d.txt").string());
@@ -120,8 +119,8 @@ int run(const Options& o) {
                                      "<!-- latent_report:end -->", report::latent_tables_md(study, command, robots, figures, "latent/"));
     doc_updated = true;
   }
-  std::fprintf(stderr, "[%6.1f s] wrote %s (tables.md, %zu SVGs, models/)%s\n", elapsed(), out.string().c_str(), figures.size(),
-               doc_updated ? " and the block of docs/latent.md" : "");
+  progress.note("wrote " + out.string() + " (tables.md, " + std::to_string(figures.size()) + " SVGs, models/)" +
+                (doc_updated ? " and the block of docs/latent.md" : ""));
   return 0;
 }
 

@@ -24,6 +24,7 @@
 
 #include "cli.hpp"
 #include "lego/paper.hpp"
+#include "progress.hpp"
 
 namespace {
 
@@ -33,51 +34,48 @@ namespace fs = std::filesystem;
 using plot::format;
 
 struct Options {
-  bool quick = false, embedded = false;
-  int threads = 2, runs = -1, oracle = -1, epochs = -1;
+  bool quick = false, embedded = false, quiet = false;
+  int threads = 2, runs = paper_runs, oracle = 500, epochs = 1000;
   std::string out = "results", export_motions, shared = LEGO_SHARED_DATA_DIR, source = LEGO_SOURCE_DIR;
   double iso_weight = 1e-7;
   opt::VooAcceptance acceptance = opt::VooAcceptance::paper_radius;
   std::vector<Method> methods{std::begin(all_methods), std::end(all_methods)};
 };
 
-const char* kUsage =
-    "usage: reproduce_paper [--quick] [--threads N] [--out DIR] [--iso-weight W] [--acceptance paper|exact]\n"
-    "                       [--methods baseline,dh_isoae,screw_isoae,screw_ae,screw_isoae_3d] [--runs N]\n"
-    "                       [--oracle N] [--epochs N] [--embedded] [--shared DIR] [--source DIR]\n"
-    "       reproduce_paper --export-motions DIR [--shared DIR]\n";
-
 Options parse(int argc, char** argv) {
   Options o;
-  lego_examples::cli::Arguments args(argc, argv, "reproduce_paper", kUsage);
-  while (args.next()) {
-    const std::string& f = args.flag();
-    if (f == "--quick") o.quick = true;
-    else if (f == "--embedded") o.embedded = true;
-    else if (f == "--threads") o.threads = int(args.int_value(1, 256));
-    else if (f == "--out") o.out = args.value();
-    else if (f == "--export-motions") o.export_motions = args.value();
-    else if (f == "--shared") o.shared = args.value();
-    else if (f == "--source") o.source = args.value();
-    else if (f == "--runs") o.runs = int(args.int_value(1, 1000));
-    else if (f == "--oracle") o.oracle = int(args.int_value(1, 1000000));
-    else if (f == "--epochs") o.epochs = int(args.int_value(0, 1000000));
-    else if (f == "--iso-weight") o.iso_weight = args.double_value(0, std::numeric_limits<double>::infinity());
-    else if (f == "--acceptance") {
-      const std::string v = args.value();
-      if (v == "paper") o.acceptance = opt::VooAcceptance::paper_radius;
-      else if (v == "exact") o.acceptance = opt::VooAcceptance::exact_voronoi;
-      else args.bad_argument("--acceptance expects paper or exact, got '" + v + "'");
-    } else if (f == "--methods") {
-      o.methods.clear();
-      std::stringstream ss(args.value());
-      for (std::string m; std::getline(ss, m, ',');) {
-        bool found = false;
-        for (Method x : all_methods)
-          if (m == method_name(x)) o.methods.push_back(x), found = true;
-        if (!found) args.bad_argument("unknown method '" + m + "'");
-      }
-    } else args.unknown();
+  std::string methods, acceptance = "paper";
+  for (Method m : all_methods) methods += (methods.empty() ? "" : ",") + std::string(method_name(m));
+  lego_examples::cli::Parser p("reproduce_paper",
+                               "The main job: trains the latent models on the embedded dataset, runs the paper's experiments\n"
+                               "(Table I, Fig. 3, Fig. 4) and writes table1.md/.csv, convergence_dance.svg, latent_map.svg,\n"
+                               "best_<motion>.xml/.html and report.md into --out (docs/reproduction.md).");
+  p.out(o.out, "where the results go");
+  p.threads(o.threads);
+  p.flag("--quick", o.quick, "a smoke run: 1 run per cell, 40 oracle samples, 200 epochs");
+  p.value("--methods", methods, "a,b,...", "the methods, comma-separated");
+  p.value("--runs", o.runs, "N", "VOO runs (seeds) per method and motion set (--quick: 1)", 1, 1000);
+  p.value("--oracle", o.oracle, "N", "uniform samples of Fig. 3's oracle (--quick: 40)", 1, 1000000);
+  p.value("--epochs", o.epochs, "N", "training epochs per autoencoder (--quick: 200)", 0, 1000000);
+  p.value("--iso-weight", o.iso_weight, "W", "weight of the isometric loss", 0, std::numeric_limits<double>::infinity());
+  p.choice("--acceptance", acceptance, {"paper", "exact"}, "VOO's acceptance rule: the paper's radius rule or exact Voronoi cells");
+  p.flag("--embedded", o.embedded, "use the embedded motions even when the shared BVH files exist");
+  p.value("--shared", o.shared, "DIR", "the shared data folder (motions/*.bvh)").defaults("../shared/data of the source tree");
+  p.value("--source", o.source, "DIR", "the source tree (data/ is read from it)").defaults("this build's source tree");
+  p.value("--export-motions", o.export_motions, "DIR", "only write DIR/<id>_joi.csv from the BVH files and exit");
+  p.quiet(o.quiet);
+  p.parse(argc, argv);
+  if (o.quick && !p.given("--runs")) o.runs = 1;
+  if (o.quick && !p.given("--oracle")) o.oracle = 40;
+  if (o.quick && !p.given("--epochs")) o.epochs = 200;
+  o.acceptance = acceptance == "exact" ? opt::VooAcceptance::exact_voronoi : opt::VooAcceptance::paper_radius;
+  o.methods.clear();
+  std::stringstream ss(methods);
+  for (std::string m; std::getline(ss, m, ',');) {
+    bool found = false;
+    for (Method x : all_methods)
+      if (m == method_name(x)) o.methods.push_back(x), found = true;
+    if (!found) p.fail("unknown method '" + m + "' (expected some of " + methods + ")");
   }
   return o;
 }
@@ -85,11 +83,7 @@ Options parse(int argc, char** argv) {
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
-void write_file(const fs::path& p, const std::string& text) {
-  std::ofstream out(p, std::ios::binary);
-  out << text;
-  if (!out) throw Error("cannot write '" + p.string() + "'");
-}
+using lego_examples::cli::write_file;
 
 std::string bvh_path(const Options& o, const PaperMotion& m) { return o.shared + "/motions/" + m.id + ".bvh"; }
 
@@ -106,67 +100,73 @@ std::vector<retarget::HumanMotion> load_motions(const Options& o, std::string& w
 
 int run(const Options& o) {
   const auto t_start = Clock::now();
-  std::string stage_rows;
-  auto stage = [&](const std::string& name, Clock::time_point t0) {
+  lego_examples::Progress progress("reproduce_paper", o.quiet);
+  // The stages' shares of the time, as measured (docs/benchmarks.md): the estimate of the time left.
+  progress.plan({{"data", 0.5}, {"training", 1.5}, {"experiments", 96}, {"oracle", 2}, {"figures and files", 0.5}});
+  std::string stage_rows;  // report.md's table of stage times
+  Clock::time_point t0;
+  auto begin = [&](const std::string& name) {
+    t0 = Clock::now();
+    progress.begin(name);
+  };
+  auto end = [&](const std::string& name) {
     stage_rows += "| " + name + " | " + format("%.2f", since(t0)) + " |\n";
-    std::fprintf(stderr, "[%7.1f s] %s done in %.2f s\n", since(t_start), name.c_str(), since(t0));
+    progress.end();
   };
   if (!o.export_motions.empty()) {
-    fs::create_directories(o.export_motions);
     for (const auto& m : paper_motions) {
       const retarget::HumanMotion h = retarget::load_human_motion(bvh_path(o, m));
       const fs::path p = fs::path(o.export_motions) / (std::string(m.id) + "_joi.csv");
       write_file(p, io::csv_table_text(motion_table(h, std::string(m.id) + ".bvh (CMU, Hahne's BVH conversion)")));
-      std::fprintf(stderr, "reproduce_paper: wrote %s (%d frames)\n", p.string().c_str(), h.num_frames());
+      progress.note("wrote " + p.string() + " (" + std::to_string(h.num_frames()) + " frames)");
     }
     return 0;
   }
-  const int runs = o.runs > 0 ? o.runs : o.quick ? 1 : paper_runs;
-  const int n_oracle = o.oracle > 0 ? o.oracle : o.quick ? 40 : 500;
-  const int epochs = o.epochs >= 0 ? o.epochs : o.quick ? 200 : 1000;
+  const int runs = o.runs, n_oracle = o.oracle, epochs = o.epochs;
 
-  auto t0 = Clock::now();
+  begin("data");
   const io::CsvTable screw_table = io::load_csv_table(o.source + "/data/robots_screw.csv");
   const io::CsvTable dh_table = io::load_csv_table(o.source + "/data/robots_dh.csv");
   require(screw_table.ids == dh_table.ids, "robots_screw.csv and robots_dh.csv list different robots");
   const Eigen::MatrixXd screw = screw_table.values.transpose(), dh = dh_table.values.transpose();
   std::string where;
   const std::vector<retarget::HumanMotion> motions = load_motions(o, where);
-  std::fprintf(stderr, "reproduce_paper: %zu robots; motions from %s (%d + %d + %d frames)\n", screw_table.ids.size(),
-               where.c_str(), motions[0].num_frames(), motions[1].num_frames(), motions[2].num_frames());
+  progress.note(std::to_string(screw_table.ids.size()) + " robots; motions from " + where + " (" +
+                std::to_string(motions[0].num_frames()) + " + " + std::to_string(motions[1].num_frames()) + " + " +
+                std::to_string(motions[2].num_frames()) + " frames)");
   std::vector<MotionSet> sets;
   std::vector<std::string> set_names;
   for (int k = 0; k < 3; ++k) sets.push_back({paper_motions[std::size_t(k)].name, {motions[std::size_t(k)]}});
   sets.push_back({"set", motions});
   for (const auto& s : sets) set_names.push_back(s.name);
-  stage("data", t0);
+  end("data");
 
-  t0 = Clock::now();
   LatentTrainOptions lt;
   lt.iso_weight = o.iso_weight;
   lt.epochs = epochs;
   lt.threads = o.threads;
-  std::fprintf(stderr, "[%7.1f s] training 4 autoencoders (%d epochs, iso weight %g)\n", since(t_start), epochs, o.iso_weight);
+  progress.note("training 4 autoencoders (" + std::to_string(epochs) + " epochs, iso weight " + format("%g", o.iso_weight) + ")");
+  begin("training");
   const LatentModels models = train_latent_models(screw, dh, lt);
-  stage("training", t0);
+  end("training");
 
   ExperimentOptions eo;
   eo.runs = runs;
   eo.threads = o.threads;
   eo.voo.acceptance = o.acceptance;
-  eo.progress = [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); };
-  t0 = Clock::now();
-  std::fprintf(stderr, "[%7.1f s] experiments: %zu methods x 4 motion sets x %d runs x 46 evaluations\n", since(t_start),
-               o.methods.size(), runs);
+  eo.progress = [&](double fraction, const std::string& line) { progress.update(fraction, line); };
+  progress.note("experiments: " + std::to_string(o.methods.size()) + " methods x 4 motion sets x " + std::to_string(runs) +
+                " runs x 46 evaluations");
+  begin("experiments");
   const std::vector<Cell> cells = run_experiments(models, o.methods, sets, eo);
-  stage("experiments", t0);
+  end("experiments");
 
-  t0 = Clock::now();  // Fig. 3's inset: J at uniform samples of the screw IsoAE box, on Dance
+  begin("oracle");  // Fig. 3's inset: J at uniform samples of the screw IsoAE box, on Dance
   const std::vector<double> oracle = oracle_samples(models, Method::screw_isoae, sets[1], n_oracle, Rng::derive_seed(eo.master_seed, 1000), eo);
-  stage("oracle", t0);
+  end("oracle");
 
-  t0 = Clock::now();
-  fs::create_directories(o.out);
+  begin("figures and files");
+  lego_examples::cli::make_output_directory(o.out);
   const fs::path out(o.out);
   const bool paper_rule = o.acceptance == opt::VooAcceptance::paper_radius;
   const report::Table1 table = report::table1(cells, o.methods, set_names, load_paper_table1(o.source + "/data/paper_table1.csv"),
@@ -223,7 +223,7 @@ int run(const Options& o) {
     best_lines += "| " + s.name + " | (" + z + ") | " + std::to_string(d.n_tot) + " | " + format("%.1f", J.pa_mpjpe_sum_mm) + " | " +
                   format("%.1f", J.value) + " | " + format("%.2f", 1000 * scale) + " |\n";
   }
-  stage("figures and files", t0);
+  end("figures and files");
 
   const report::PaperReport pr{"reproduce_paper" + std::string(o.quick ? " --quick" : "") + " --threads " + std::to_string(o.threads) +
                                    (paper_rule ? "" : " --acceptance exact"),
@@ -231,9 +231,8 @@ int run(const Options& o) {
                                {std::begin(models.final_mse), std::end(models.final_mse)},
                                stage_rows + "| total | " + format("%.2f", since(t_start)) + " |\n"};
   write_file(out / "report.md", report::paper_report_md(pr));
-  std::fprintf(stderr, "[%7.1f s] wrote %s (table1.md/.csv, convergence_dance.svg, latent_map.svg, best_*.xml/.html, report.md)\n",
-               since(t_start), out.string().c_str());
-  std::cerr << table.markdown << table.reductions;
+  progress.note("wrote " + out.string() + " (table1.md/.csv, convergence_dance.svg, latent_map.svg, best_*.xml/.html, report.md)");
+  if (!o.quiet) std::cerr << table.markdown << table.reductions;
   return 0;
 }
 

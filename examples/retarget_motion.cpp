@@ -9,21 +9,16 @@
 //  --humanoid         the 20-joint test humanoid of tests/support (no dataset needed)
 // The last stdout line is "PA-MPJPE_mm=<v> MPJPE_mm=<v> N_tot=<n> frames=<n>".
 #include <cstdio>
-#include <fstream>
 #include <string>
-#include <string_view>
 #include <vector>
 
 #include "../tests/support/random_models.hpp"
+#include "cli.hpp"
 #include "lego/paper.hpp"
 
 namespace {
 
 using namespace lego;
-
-const char* const kUsage =
-    "usage: retarget_motion (--robot FILE | --dataset-row ID | --humanoid) --motion FILE.bvh [--fps F]\n"
-    "                       [--curation FILE] [--scale S] --out DIR\n";
 
 struct Design {
   std::string name;
@@ -74,16 +69,7 @@ Design from_dataset_row(const std::string& id) {
   throw Error("data/robots_screw.csv: no row '" + id + "'");
 }
 
-void write_file(const std::string& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-  if (!out) throw Error(path + ": cannot write");
-}
-
-int fail(const std::string& message) {
-  std::fprintf(stderr, "retarget_motion: %s\n%s", message.c_str(), kUsage);
-  return 1;
-}
+using lego_examples::cli::write_file;
 
 }  // namespace
 
@@ -91,37 +77,21 @@ int main(int argc, char** argv) {
   std::string robot_file, row, motion_file, out_dir, curation_file;
   bool humanoid = false;
   double fps = 0, scale_override = 0;
-  for (int i = 1; i < argc; ++i) {
-    const std::string_view a = argv[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= argc) throw Error(std::string(a) + " needs a value");
-      return argv[++i];
-    };
-    try {
-      if (a == "--robot") robot_file = value();
-      else if (a == "--dataset-row") row = value();
-      else if (a == "--humanoid") humanoid = true;
-      else if (a == "--motion") motion_file = value();
-      else if (a == "--out") out_dir = value();
-      else if (a == "--curation") curation_file = value();
-      else if (a == "--fps" || a == "--scale") {
-        const std::string v = value();
-        double x = 0;
-        if (const char* why = lego::parse_finite_double(v, x)) return fail(std::string(a) + " '" + v + "': " + why);
-        if (!(x > 0)) return fail(std::string(a) + " must be positive");
-        (a == "--fps" ? fps : scale_override) = x;
-      } else if (a == "-h" || a == "--help") {
-        std::fputs(kUsage, stdout);
-        return 0;
-      } else {
-        return fail("unknown argument '" + std::string(a) + "'");
-      }
-    } catch (const Error& e) {
-      return fail(e.what());
-    }
-  }
-  if (int(!robot_file.empty()) + int(!row.empty()) + int(humanoid) != 1) return fail("give exactly one of --robot, --dataset-row, --humanoid");
-  if (motion_file.empty() || out_dir.empty()) return fail("--motion and --out are required");
+  lego_examples::cli::Parser p("retarget_motion",
+                               "Retargets a BVH motion onto a robot and writes joints.csv, joi_human.csv, joi_robot.csv,\n"
+                               "metrics.txt and viewer.html into --out; the last stdout line is\n"
+                               "\"PA-MPJPE_mm=<v> MPJPE_mm=<v> N_tot=<n> frames=<n>\".",
+                               "(--robot FILE | --dataset-row ID | --humanoid) --motion FILE.bvh --out DIR [options]");
+  p.value("--robot", robot_file, "FILE", "a robot file (MJCF/URDF), scored as the design decode(encode(robot)), in metres");
+  p.value("--dataset-row", row, "ID", "the row ID of data/robots_screw.csv (normalised units; --scale for metres)");
+  p.flag("--humanoid", humanoid, "the 20-joint test humanoid (no dataset needed)");
+  p.value("--motion", motion_file, "FILE.bvh", "the human motion").required();
+  p.out(out_dir, "where the files go").required();
+  p.fps(fps, "the file's frame rate (the shared motions: 15, the paper's)");
+  p.value("--curation", curation_file, "FILE", "the curation of --robot").defaults("data/curation/<folder of FILE>.xml");
+  p.value("--scale", scale_override, "S", "metres per normalised unit of the design", 1e-6, 1e6).defaults("the robot's own");
+  p.parse(argc, argv);
+  if (int(!robot_file.empty()) + int(!row.empty()) + int(humanoid) != 1) p.fail("give exactly one of --robot, --dataset-row, --humanoid");
 
   try {
     Design design;
@@ -154,6 +124,7 @@ int main(int argc, char** argv) {
       for (int j = 0; j < n; ++j) csv += "," + number(r.joints(j, f));
       csv += "\n";
     }
+    lego_examples::cli::make_output_directory(out_dir);
     write_file(out_dir + "/joints.csv", csv);
 
     // JOI trajectories (metres): base, neck, then design::joi_frames; the robot's neck is the

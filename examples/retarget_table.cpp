@@ -16,9 +16,9 @@
 #include <fstream>
 #include <sstream>
 #include <string>
-#include <string_view>
 #include <vector>
 
+#include "cli.hpp"
 #include "doc_block.hpp"
 #include "lego/design/curation.hpp"
 #include "lego/design/decode.hpp"
@@ -27,6 +27,7 @@
 #include "lego/metrics/mpjpe.hpp"
 #include "lego/io/csv.hpp"
 #include "lego/pipeline/objective.hpp"
+#include "progress.hpp"
 
 namespace {
 
@@ -42,7 +43,7 @@ std::string fixed(double v, int digits = 1) {
 }
 
 int fail(const std::string& message) {
-  std::fprintf(stderr, "retarget_table: %s\nusage: retarget_table [--write FILE.md] [--fps F] [--ik-sweep | --human]\n", message.c_str());
+  std::fprintf(stderr, "retarget_table: %s\n", message.c_str());
   return 1;
 }
 
@@ -51,21 +52,20 @@ int fail(const std::string& message) {
 int main(int argc, char** argv) {
   std::string write_path;
   double fps = 0;
-  bool sweep = false, human = false;
-  for (int i = 1; i < argc; ++i) {
-    const std::string_view a = argv[i];
-    if (a == "--ik-sweep") {
-      sweep = true;
-    } else if (a == "--human") {
-      human = true;
-    } else if (a == "--write" && i + 1 < argc) {
-      write_path = argv[++i];
-    } else if (a == "--fps" && i + 1 < argc) {
-      if (const char* why = lego::parse_finite_double(argv[++i], fps)) return fail(std::string("--fps: ") + why);
-    } else {
-      return fail("unknown argument '" + std::string(a) + "'");
-    }
-  }
+  bool sweep = false, human = false, quiet = false;
+  lego_examples::cli::Parser p("retarget_table",
+                               "Scores every curated robot, as the design decoded from its row of data/robots_screw.csv,\n"
+                               "on the three CMU motions of the shared data and prints the Markdown table of\n"
+                               "docs/retargeting.md (PA-MPJPE per motion, N_tot, J, MPJPE, IK statuses).");
+  p.value("--write", write_path, "FILE.md", "also replace the block between the retarget_table markers of FILE.md");
+  p.fps(fps, "the files' frame rate");
+  p.flag("--ik-sweep", sweep, "instead, measure the IK stopping rule (relative improvement x iteration budget)");
+  p.flag("--human", human, "instead, print the human side of each motion (frames, T-pose, facing, pelvis tilt)");
+  p.quiet(quiet);
+  p.parse(argc, argv);
+  if (sweep && human) p.fail("give at most one of --ik-sweep and --human");
+  lego_examples::Progress progress("retarget_table", quiet);
+
   try {
     const std::string data = LEGO_SHARED_DATA_DIR;
     const char* const motion_ids[] = {"141_16", "18_15", "79_02"};
@@ -134,6 +134,7 @@ int main(int argc, char** argv) {
     t << "|---|---:|---:|---:|---:|---:|---:|---|---|---:|\n";
     int rows = 0, failures = 0;
     double total_ms = 0;
+    progress.begin("scoring " + std::to_string(robots.size()) + " robots");
     for (const design::CuratedRobot& r : robots) {
       const design::Curation& c = r.curation;
       std::string row = "| " + c.robot + " | ";
@@ -170,11 +171,13 @@ int main(int argc, char** argv) {
       } catch (const std::exception& e) {
         ++failures;
         row += "— | failed: " + std::string(e.what()) + " | | | | | | | |";
+        progress.warn(c.robot + ": " + e.what());
       }
       t << row << "\n";
       ++rows;
-      std::fprintf(stderr, "%s\n", row.c_str());
+      progress.update(double(rows) / double(robots.size()), c.robot);
     }
+    progress.end();
     char summary[384];
     std::snprintf(summary, sizeof summary,
                   "\n%d robots, %d failed; %d + %d + %d frames per robot (%s fps); objective time %.0f ms in total; "
@@ -185,7 +188,7 @@ int main(int argc, char** argv) {
     const std::string table = t.str();
     std::fputs(table.c_str(), stdout);
     if (!write_path.empty()) lego_examples::rewrite_doc_block(write_path, kBegin, kEnd, table);
-    return failures ? 2 : 0;
+    return failures ? 1 : 0;
   } catch (const std::exception& e) {
     return fail(e.what());
   }

@@ -1,17 +1,17 @@
 // train_latent: trains the paper's (isometric) autoencoder on a feature CSV and reports how well it
 // reconstructs and how distorted its latent space is.
 //
-//   train_latent --features data/robots_screw.csv --latent 2 --iso-weight 1e-7 --seed 0 --out model.txt
-//                [--epochs 1000] [--batch 10] [--grid 32] [--history losses.csv]
+//   train_latent --out DIR [--features data/robots_screw.csv] [--latent 2] [--iso-weight 1e-7] [--seed 0]
+//                [--epochs 1000] [--batch 10] [--grid 32]
 //
 // The CSV has a header line, then one robot per line: an id, then 120 (screw) or 105 (DH) numbers;
 // the input width is taken from the file. Prints the reconstruction MSE (torch's mean over every
 // element), L_iso = E[Tr G²]/E[Tr G]² at the data's codes and on a grid over the box the codes
-// occupy, and the mean / max condition number of G = JᵀJ at both. Writes the model in
-// lego::nn::AutoencoderTpl's text format. Exit code 0 on success, 1 on an error, 2 on bad arguments.
+// occupy, and the mean / max condition number of G = JᵀJ at both. Writes DIR/model.txt (the model in
+// lego::nn::AutoencoderTpl's text format) and DIR/losses.csv (the losses per epoch). Exit code 0 on success, 1 on an error, 2 on bad arguments.
 #include <cmath>
 #include <cstdio>
-#include <fstream>
+#include <sstream>
 #include <iostream>
 #include <limits>
 #include <memory>
@@ -29,11 +29,10 @@ namespace {
 using namespace lego;
 
 struct Options {
-  std::string features, out, history;
-  int latent = 0;
-  double iso_weight = -1;
+  std::string features = std::string(LEGO_SOURCE_DIR) + "/data/robots_screw.csv", out;
+  int latent = 2;
+  double iso_weight = 1e-7;
   std::uint64_t seed = 0;
-  bool have_seed = false;
   int epochs = 1000, batch = 10, grid = 0;
 };
 
@@ -42,36 +41,22 @@ struct Table {
   Eigen::MatrixXd x;  // width × N, one robot per column
 };
 
-const char* kUsage =
-    "usage: train_latent --features FILE.csv --latent 2|3 --iso-weight W --seed S --out FILE\n"
-    "                    [--epochs 1000] [--batch 10] [--grid N] [--history FILE.csv]\n";
-
 Options parse_arguments(int argc, char** argv) {
   Options o;
-  lego_examples::cli::Arguments args(argc, argv, "train_latent", kUsage);
-  while (args.next()) {
-    const std::string& flag = args.flag();
-    if (flag == "--features") o.features = args.value();
-    else if (flag == "--out") o.out = args.value();
-    else if (flag == "--history") o.history = args.value();
-    else if (flag == "--latent") o.latent = int(args.int_value(2, 3));
-    else if (flag == "--epochs") o.epochs = int(args.int_value(0, 10000000));
-    else if (flag == "--batch") o.batch = int(args.int_value(1, 100000));
-    else if (flag == "--grid") o.grid = int(args.int_value(2, 1000));
-    else if (flag == "--seed") {
-      o.seed = std::uint64_t(args.int_value(0, (1ll << 62)));
-      o.have_seed = true;
-    } else if (flag == "--iso-weight") {
-      o.iso_weight = args.double_value(0, std::numeric_limits<double>::infinity());
-    } else {
-      args.unknown();
-    }
-  }
-  if (o.features.empty()) args.bad_argument("--features is required");
-  if (o.out.empty()) args.bad_argument("--out is required");
-  if (o.latent == 0) args.bad_argument("--latent is required (2 or 3)");
-  if (o.iso_weight < 0) args.bad_argument("--iso-weight is required (0 = plain autoencoder; the paper uses 1e-7)");
-  if (!o.have_seed) args.bad_argument("--seed is required");
+  lego_examples::cli::Parser p("train_latent",
+                               "Trains the paper's (isometric) autoencoder on a feature CSV, reports its reconstruction\n"
+                               "and distortion, and writes DIR/model.txt and DIR/losses.csv.");
+  p.out(o.out, "where model.txt and losses.csv go").required();
+  p.value("--features", o.features, "FILE.csv", "an id column, then 120 (screw) or 105 (DH) values per robot")
+      .defaults("data/robots_screw.csv");
+  p.value("--latent", o.latent, "2|3", "the latent dimension", 2, 3);
+  p.value("--iso-weight", o.iso_weight, "W", "weight of the isometric loss; 0 = a plain autoencoder (the paper: 1e-7)", 0,
+          std::numeric_limits<double>::infinity());
+  p.seed(o.seed, "the weights and the batches");
+  p.value("--epochs", o.epochs, "N", "training epochs", 0, 10000000);
+  p.value("--batch", o.batch, "N", "mini-batch size", 1, 100000);
+  p.value("--grid", o.grid, "N", "grid cells per axis for the distortion over the codes' box", 2, 1000).defaults("32 in 2-D, 10 in 3-D");
+  p.parse(argc, argv);
   return o;
 }
 
@@ -111,18 +96,17 @@ int run(const Options& o, const Table& t) {
   opt.iso_weight = o.iso_weight;
   opt.seed = o.seed;
   const nn::TrainHistory h = nn::train(*ae, X, opt);
-  ae->save_file(o.out);
-
-  if (!o.history.empty()) {
-    std::ofstream f(o.history);
-    if (!f) throw Error("cannot open '" + o.history + "' for writing");
-    f << "epoch,total,reconstruction,isometric\n";
-    for (std::size_t e = 0; e < h.total.size(); ++e) {
-      f << e + 1 << ',' << h.total[e] << ',' << h.reconstruction[e] << ',';
-      if (!h.isometric.empty()) f << h.isometric[e];
-      f << '\n';
-    }
+  lego_examples::cli::make_output_directory(o.out);
+  const std::string model_file = o.out + "/model.txt";
+  ae->save_file(model_file);
+  std::ostringstream losses;
+  losses << "epoch,total,reconstruction,isometric\n";
+  for (std::size_t e = 0; e < h.total.size(); ++e) {
+    losses << e + 1 << ',' << h.total[e] << ',' << h.reconstruction[e] << ',';
+    if (!h.isometric.empty()) losses << h.isometric[e];
+    losses << '\n';
   }
+  lego_examples::cli::write_file(o.out + "/losses.csv", losses.str());
 
   // Reconstruction error of the trained model on the whole data set.
   const Eigen::MatrixXd Z = ae->encode_columns(X);
@@ -154,7 +138,7 @@ int run(const Options& o, const Table& t) {
 
   std::printf("features      %s (%lld robots x %d values)\n", o.features.c_str(), (long long)N, In);
   std::printf("model         %d-64-32-%d, iso weight %g, seed %llu, %d epochs, batch %d -> %s\n", In, Latent,
-              o.iso_weight, (unsigned long long)o.seed, o.epochs, o.batch, o.out.c_str());
+              o.iso_weight, (unsigned long long)o.seed, o.epochs, o.batch, model_file.c_str());
   if (!h.total.empty())
     std::printf("training loss %.6g (first epoch) -> %.6g (last epoch)\n", h.total.front(), h.total.back());
   std::printf("recon MSE     %.6g (mean over all %lld values)\n", mse, (long long)(N * In));
@@ -178,7 +162,7 @@ int main(int argc, char** argv) {
     if (screw) return o.latent == 2 ? run<120, 2>(o, t) : run<120, 3>(o, t);
     return o.latent == 2 ? run<105, 2>(o, t) : run<105, 3>(o, t);
   } catch (const std::exception& e) {
-    std::cerr << "train_latent: error: " << e.what() << "\n";
+    std::cerr << "train_latent: " << e.what() << "\n";
     return 1;
   }
 }

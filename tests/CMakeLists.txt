@@ -92,6 +92,22 @@ if(LEGO_BUILD_EXAMPLES)
     COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:latent_report> -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
             -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/latent_report -P ${CMAKE_CURRENT_SOURCE_DIR}/check_latent_report.cmake)
 endif()
+# examples/cli.hpp and progress.hpp: parsing, --help, writing files, progress on a terminal and a pipe.
+lego_add_test(test_cli)
+if(LEGO_BUILD_EXAMPLES)
+  # Every program of examples/: --help names every option and equals docs/cli.md, --version, misuse
+  # exits 2; then what they do with output directories and the terminal.
+  file(GLOB _lego_programs RELATIVE ${PROJECT_SOURCE_DIR}/examples CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/examples/*.cpp)
+  foreach(source IN LISTS _lego_programs)
+    get_filename_component(program ${source} NAME_WE)
+    add_test(NAME cli_${program}
+      COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:${program}> -DNAME=${program} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+              -DVERSION=${PROJECT_VERSION} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_cli.cmake)
+  endforeach()
+  add_test(NAME cli_files_and_progress
+    COMMAND ${CMAKE_COMMAND} -DBIN=${PROJECT_BINARY_DIR}/examples -DSHARED_DIR=${LEGO_SHARED_DATA_DIR}
+            -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli_io -P ${CMAKE_CURRENT_SOURCE_DIR}/check_cli_io.cmake)
+endif()
 add_subdirectory(consumer)
 add_test(NAME floors_and_umbrellas
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_umbrella.cmake)

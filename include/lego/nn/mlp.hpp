@@ -15,9 +15,11 @@
 //   N lines with one number each, in the flat order, written as the shortest decimal that reads
 //   back to the identical double (std::to_chars), so a save/load round trip is exact.
 #include <array>
+#include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <fstream>
 #include <istream>
 #include <ostream>
@@ -149,12 +151,15 @@ void add_mul_nt(MatrixRef<S> C, const ConstMatrixRef<S>& A, const ConstMatrixRef
   C.noalias() += A * B.transpose();
 }
 
-// obj.save(stream) into the file at path.
+// obj.save(stream) into the file at path; throws Error naming the path and the system's reason.
 template <class T>
 void save_to_file(const T& obj, const std::string& path) {
   std::ofstream out(path);
-  if (!out) throw Error("cannot open '" + path + "' for writing");
-  obj.save(out);
+  if (out) {
+    obj.save(out);
+    out.close();
+  }
+  if (!out) throw Error(path + ": cannot write: " + std::strerror(errno));
 }
 // obj.load(stream, path) from the file at path; a missing file is a ParseError naming it.
 template <class T>

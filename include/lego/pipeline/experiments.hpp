@@ -10,8 +10,6 @@
 // workspace; a run's result depends only on its seed and lands in its own slot, so the tables are
 // bit-identical for every thread count (VOO itself runs sequentially inside a job).
 #include <algorithm>
-#include <atomic>
-#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -49,8 +47,9 @@ struct ExperimentOptionsTpl {
   opt::VooOptions voo = paper_voo_options();     // voo.threads is ignored (runs are the jobs)
   ObjectiveOptionsTpl<Scalar> objective{};
   int threads = 2;
-  // Called (serialised) after every finished run with a one-line progress message.
-  std::function<void(const std::string&)> progress;
+  // Called (serialised) after every finished run: the share of the work done (runs weighted by their
+  // frames and dimension) and a one-line message on the run.
+  std::function<void(double fraction, const std::string& message)> progress;
 };
 using ExperimentOptions = ExperimentOptionsTpl<double>;
 
@@ -99,12 +98,6 @@ ObjectiveValueTpl<S> evaluate_method(const LatentModelsTpl<S>& models, Method m,
   return J;
 }
 
-namespace detail {
-inline double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-}  // namespace detail
-
 // The run seeds of the protocol: derive_seed(master, k), k = 0 .. runs − 1.
 inline std::vector<std::uint64_t> run_seeds(std::uint64_t master, int runs) {
   std::vector<std::uint64_t> s;
@@ -138,8 +131,9 @@ std::vector<CellTpl<S>> run_experiments(const LatentModelsTpl<S>& models, const 
   std::stable_sort(jobs.begin(), jobs.end(), [](const Job& a, const Job& b) { return a.cost > b.cost; });
   std::vector<ObjectiveWorkspaceTpl<S>> ws(std::size_t(std::max(1, options.threads)));
   std::mutex progress_mutex;
-  std::atomic<int> done{0};
-  const auto t0 = std::chrono::steady_clock::now();
+  int done = 0;
+  double cost_done = 0, cost_total = 0;
+  for (const Job& job : jobs) cost_total += job.cost;
   opt::VooOptions voo = options.voo;
   voo.threads = 1;
   parallel_for(int(jobs.size()), options.threads, [&](int j, int worker) {
@@ -164,10 +158,11 @@ std::vector<CellTpl<S>> run_experiments(const LatentModelsTpl<S>& models, const 
     if (options.progress) {
       std::lock_guard<std::mutex> lock(progress_mutex);
       char line[256];
-      std::snprintf(line, sizeof line, "[%7.1f s] run %4d/%zu  %-15s %-6s seed %d: %zd evaluations, best J %.1f, %zd failed",
-                    detail::seconds_since(t0), ++done, jobs.size(), method_name(cell.method), set.name.c_str(), job.run,
-                    std::ptrdiff_t(r.size()), double(r.best_value), std::ptrdiff_t(r.failures));
-      options.progress(line);
+      std::snprintf(line, sizeof line, "run %d/%zu %s %s seed %d: %zd evaluations, best J %.1f, %zd failed", ++done,
+                    jobs.size(), method_name(cell.method), set.name.c_str(), job.run, std::ptrdiff_t(r.size()),
+                    double(r.best_value), std::ptrdiff_t(r.failures));
+      cost_done += job.cost;
+      options.progress(cost_done / cost_total, line);
     }
   });
   return cells;

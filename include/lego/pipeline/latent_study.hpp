@@ -68,7 +68,8 @@ struct LatentStudyOptions {
   std::uint64_t seed = LatentTrainOptions{}.seed;
   int grid_2d = 64, grid_3d = 16;                 // cells per axis of the region grid
   int threads = 2;                                // never changes a result
-  std::function<void(const std::string&)> progress;  // called (serialised) after every model
+  // Called (serialised) after every trained model: the share of the models done and a line on it.
+  std::function<void(double fraction, const std::string& message)> progress;
 };
 
 // Every job's metrics, and the four models of train_latent_models (replicate 0).
@@ -131,7 +132,7 @@ LatentStudy run_latent_study(const Eigen::MatrixBase<DS>& screw, const Eigen::Ma
   lt.seed = options.seed;
   lt.threads = options.threads;
   study.paper = std::make_unique<LatentModels>(train_latent_models(screw, dh, lt));
-  if (options.progress) options.progress("train_latent_models done");
+  if (options.progress) options.progress(0, "train_latent_models done");
   for (LatentFamily f : latent_families)
     for (int w = 0; w < num_study_weights; ++w)
       if (f == LatentFamily::screw_2d || w <= paper_weight_index)
@@ -162,9 +163,9 @@ LatentStudy run_latent_study(const Eigen::MatrixBase<DS>& screw, const Eigen::Ma
     if (options.progress) {
       std::lock_guard<std::mutex> lock(progress_mutex);
       char line[200];
-      std::snprintf(line, sizeof line, "%3d/%zu %s, seed %d: MSE %.3g, cond mean %.3g", ++done, study.jobs.size(),
+      std::snprintf(line, sizeof line, "%d/%zu %s, seed %d: MSE %.3g, cond mean %.3g", ++done, study.jobs.size(),
                     model_label(j).c_str(), j.replicate, m.mse, m.cond_mean);
-      options.progress(line);
+      options.progress(double(done) / double(study.jobs.size()), line);
     }
   });
   return study;

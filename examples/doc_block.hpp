@@ -6,6 +6,7 @@
 #include <sstream>
 #include <string>
 
+#include "cli.hpp"
 #include "lego/core/error.hpp"
 
 namespace lego_examples {
@@ -23,9 +24,7 @@ inline void rewrite_doc_block(const std::string& path, const std::string& begin,
   if (b == std::string::npos || e == std::string::npos || e < b)
     throw lego::Error(path + ": no '" + begin + "' ... '" + end + "' block to rewrite");
   doc.replace(b + begin.size(), e - b - begin.size(), "\n" + content);
-  std::ofstream out(path, std::ios::binary);
-  out << doc;
-  if (!out) throw lego::Error(path + ": cannot write");
+  cli::write_file(path, doc);
 }
 
 }  // namespace lego_examples

@@ -44,11 +44,11 @@ fs::path fresh_dir(const std::string& name) {
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(quick_run_writes_every_output) {
-  const fs::path out = fresh_dir("lego_reproduce_paper_quick");
+  const fs::path work = fresh_dir("lego_reproduce_paper_quick"), out = work / "fresh" / "results";  // made by the program
   const std::string cmd = "\"" + kExe + "\" --quick --threads 2 --out \"" + out.string() + "\" 2> \"" +
-                          (out / "stderr.txt").string() + "\"";
-  BOOST_TEST_REQUIRE(std::system(cmd.c_str()) == 0, "failed: " << cmd << "\n" << slurp(out / "stderr.txt"));
-  BOOST_TEST(slurp(out / "stderr.txt").find("motions from") != std::string::npos);
+                          (work / "stderr.txt").string() + "\"";
+  BOOST_TEST_REQUIRE(std::system(cmd.c_str()) == 0, "failed: " << cmd << "\n" << slurp(work / "stderr.txt"));
+  BOOST_TEST(slurp(work / "stderr.txt").find("motions from") != std::string::npos);
 
   // table1.csv: the columns, 5 methods × 4 motions, every row as wide as the header, numeric means.
   const std::string csv = slurp(out / "table1.csv");

@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   p.parse(argc, argv);
   try {
     const lego::io::Robot robot = lego::io::load_robot(file);
+    for (const std::string& w : robot.warnings) std::fprintf(stderr, "inspect_model: warning: %s\n", w.c_str());
     const std::vector<lego::io::DeclaredJoint> joints = robot.declared_joints();
     if (csv) std::printf("joint,type,body,axis_x,axis_y,axis_z,anchor_x,anchor_y,anchor_z,limited,lower,upper\n");
     else

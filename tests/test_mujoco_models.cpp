@@ -1,7 +1,8 @@
 #define BOOST_TEST_MODULE mujoco_models
 #include <boost/test/unit_test.hpp>
 
-// lego's MJCF/URDF readers against MuJoCo on the 29 robots of the shared data:
+// lego's MJCF/URDF readers against MuJoCo on the 29 robots of the shared data, the wild corpus of
+// tests/data/wild (robot files from public repositories, PROVENANCE.md) and tests/data/synthetic:
 //  1. the stored MuJoCo 2.2.2 tables (reference/mujoco/<id>.csv, xaxis/xanchor at qpos0);
 //  2. (with MuJoCo) live: mj_loadXML on a MuJoCo-2.2.2-compatible copy (tests/mujoco_copy.hpp),
 //     mj_kinematics at qpos0 and at 5 random configurations within limits, every joint's xaxis /
@@ -10,6 +11,7 @@
 // lego's floating base (Robot::base_body, fixed at its file pose: the free joint stays at qpos0);
 // a MuJoCo ball joint is lego's three hinges <name>, <name>_1, <name>_2 (same anchor; xaxis = the
 // first hinge's axis; random ball quaternion = product of the three hinge rotations).
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -38,18 +40,31 @@ struct Entry {
   std::string id, file;
 };
 
-std::vector<Entry> robots() {
+// The robots of a ROBOTS.tsv ("id<TAB>main file" lines) whose folders are dir/<id>/.
+std::vector<Entry> robots(const std::string& tsv, const std::string& dir) {
   std::vector<Entry> out;
-  std::ifstream in(data_dir + "/ROBOTS.tsv");
+  std::ifstream in(tsv);
   std::string line;
   while (std::getline(in, line)) {
     if (line.empty() || line[0] == '#') continue;
     const auto tab = line.find('\t');
     std::string file = line.substr(tab + 1);
     while (!file.empty() && (file.back() == '\r' || file.back() == ' ')) file.pop_back();
-    out.push_back({line.substr(0, tab), data_dir + "/robots/" + line.substr(0, tab) + "/" + file});
+    out.push_back({line.substr(0, tab), dir + "/" + line.substr(0, tab) + "/" + file});
   }
   return out;
+}
+std::vector<Entry> robots() { return robots(data_dir + "/ROBOTS.tsv", data_dir + "/robots"); }
+
+const std::string wild_dir = std::string(LEGO_SOURCE_DIR) + "/tests/data/wild";
+
+// Wild files no reader loads (expected.tsv: "refused unreadable"): lego must reject them too.
+std::vector<std::string> unreadable_wild() {
+  std::vector<std::string> ids;
+  std::ifstream in(wild_dir + "/expected.tsv");
+  for (std::string line; std::getline(in, line);)
+    if (line.find("\trefused\tunreadable:") != std::string::npos) ids.push_back(line.substr(0, line.find('\t')));
+  return ids;
 }
 
 bool have_data() {
@@ -111,7 +126,7 @@ BOOST_AUTO_TEST_CASE(reference_tables_at_qpos0) {
           BOOST_TEST(r.free_joint == f[0]);
           BOOST_TEST(r.bodies[r.base_body].name == f[2]);
           const auto& pose = r.bodies[r.base_body].pose;
-          worst = std::max({worst, (pose.R.col(2) - axis).norm(), (pose.p - anchor).norm()});
+          worst = std::max({worst, (Eigen::Vector3d::UnitZ() - axis).norm(), (pose.p - anchor).norm()});
           continue;
         }
         BOOST_TEST_REQUIRE(k < joints.size());
@@ -142,21 +157,23 @@ BOOST_AUTO_TEST_CASE(reference_tables_at_qpos0) {
 }
 
 #ifdef LEGO_HAVE_MUJOCO
-BOOST_AUTO_TEST_CASE(live_mujoco_at_random_configurations) {
-  if (!have_data()) {
-    BOOST_TEST(true);
-    return;
-  }
+// Every robot of `list` against MuJoCo, live; the ids in `unreadable` must be rejected by both.
+void compare_live(const std::vector<Entry>& list, const std::vector<std::string>& unreadable = {}) {
   const std::string tmp = std::string(LEGO_BINARY_DIR) + "/mujoco_copies";
   double overall = 0;
-  const auto list = robots();
   for (std::size_t index = 0; index < list.size(); ++index) {
     const Entry& e = list[index];
     BOOST_TEST_CONTEXT("robot " << e.id) {
-      const Robot r = lego::io::load_robot(e.file);
       const std::string copy = lego_test::MujocoCopy::write(e.file, tmp + "/" + e.id + ".xml");
       char error[1024] = "";
       mjModel* m = mj_loadXML(copy.c_str(), nullptr, error, sizeof error);
+      if (std::find(unreadable.begin(), unreadable.end(), e.id) != unreadable.end()) {
+        BOOST_TEST(m == nullptr, "MuJoCo loads " << e.id << ", listed as unreadable");
+        BOOST_CHECK_THROW(lego::io::load_robot(e.file), lego::ParseError);
+        if (m) mj_deleteModel(m);
+        continue;
+      }
+      const Robot r = lego::io::load_robot(e.file);
       BOOST_TEST_REQUIRE(m != nullptr, "MuJoCo rejected " << copy << ": " << error);
       mjData* d = mj_makeData(m);
 
@@ -219,7 +236,10 @@ BOOST_AUTO_TEST_CASE(live_mujoco_at_random_configurations) {
           const Eigen::Map<const Eigen::Vector3d> xaxis(d->xaxis + 3 * i), xanchor(d->xanchor + 3 * i);
           if (lego_of[i] < 0) {
             const auto& pose = r.bodies[r.base_body].pose;
-            worst = std::max({worst, (pose.R.col(2) - xaxis).norm(), (pose.p - xanchor).norm()});
+            // MuJoCo's free joint: anchor at the body's origin, axis world z (its jnt_axis, unrotated).
+            const double df = (Eigen::Vector3d::UnitZ() - xaxis).norm() + (pose.p - xanchor).norm();
+            if (df > tolerance) BOOST_ERROR("trial " << trial << " free joint: off by " << df);
+            worst = std::max(worst, df);
             continue;
           }
           const double da = (data.axis.col(lego_of[i]) - xaxis).norm();
@@ -253,7 +273,27 @@ BOOST_AUTO_TEST_CASE(live_mujoco_at_random_configurations) {
       mj_deleteModel(m);
     }
   }
-  std::cout << "worst axis/anchor/body difference vs MuJoCo over all robots: " << overall << "\n";
+  std::cout << "worst axis/anchor/body difference vs MuJoCo over " << list.size() << " robots: " << overall << "\n";
+}
+
+BOOST_AUTO_TEST_CASE(live_mujoco_at_random_configurations) {
+  if (!have_data()) {
+    BOOST_TEST(true);
+    return;
+  }
+  compare_live(robots());
+}
+
+// Robot files from public repositories that are not in the shared data (tests/data/wild).
+BOOST_AUTO_TEST_CASE(live_mujoco_on_the_wild_corpus) {
+  const std::vector<Entry> list = robots(wild_dir + "/ROBOTS.tsv", wild_dir);
+  BOOST_TEST_REQUIRE(list.size() >= 15u);
+  compare_live(list, unreadable_wild());
+}
+
+// The URDF joint types the wild corpus lacks: floating and planar (tests/data/synthetic).
+BOOST_AUTO_TEST_CASE(live_mujoco_on_floating_and_planar_urdf_joints) {
+  compare_live({{"planar_floating", std::string(LEGO_SOURCE_DIR) + "/tests/data/synthetic/planar_floating.urdf"}});
 }
 #else
 BOOST_AUTO_TEST_CASE(live_mujoco_at_random_configurations) {

@@ -106,6 +106,53 @@ BOOST_AUTO_TEST_CASE(mimic_and_real_file_oddities) {
   BOOST_TEST(r.sources[1].line == 1u);
 }
 
+// What MuJoCo 2.2.2 and urdfdom load and ignore, lego loads and ignores, saying so in Robot::warnings:
+// a <mimic> on a fixed joint, and a <mimic> whose leader is not a moving joint.
+BOOST_AUTO_TEST_CASE(meaningless_mimics_are_ignored_with_a_warning) {
+  const std::string lim = "<limit lower='-1' upper='1' effort='1' velocity='1'/>";
+  const Robot r = parse_urdf("<robot name='r'><link name='a'/><link name='b'/><link name='c'/><link name='d'/>" +
+                                 joint("f", "fixed", "a", "b", "<mimic joint='g'/>") +
+                                 joint("h", "revolute", "b", "c", lim + "<mimic joint='ghost' multiplier='2'/>") +
+                                 joint("g", "fixed", "c", "d") + "</robot>",
+                             "vendor.urdf");
+  BOOST_TEST(r.model.num_joints() == 1);
+  BOOST_TEST(r.mimics.empty());
+  BOOST_TEST_REQUIRE(r.warnings.size() == 2u);
+  BOOST_TEST(r.warnings[0] == "vendor.urdf:1: <mimic> of joint 'f' ignored: a fixed or floating joint cannot follow another");
+  BOOST_TEST(r.warnings[1].find("<mimic> of joint 'h' ignored: its leader 'ghost' is not a moving joint") != std::string::npos);
+  BOOST_TEST(parse_urdf("<robot><link name='a'/></robot>").warnings.empty());
+}
+
+// floating and planar joints as MuJoCo 2.2.2 imports them: a free joint; two slides along the x and
+// y of the minimal rotation z → axis and a hinge about the axis (values read off MuJoCo's xaxis for
+// the same file; test_mujoco_models compares it live).
+BOOST_AUTO_TEST_CASE(floating_and_planar_joints) {
+  const std::string lim = "<limit lower='-1' upper='1' effort='1' velocity='1'/>";
+  const Robot r = parse_urdf("<robot name='r'><link name='w'/><link name='a'/><link name='b'/><link name='c'/>" +
+                             joint("free", "floating", "w", "a", "<origin xyz='0 0 1'/>") +
+                             joint("p", "planar", "a", "b", "<origin xyz='1 0 0'/><axis xyz='0 1 0'/>") +
+                             joint("k", "revolute", "b", "c", lim) + "</robot>");
+  BOOST_TEST(r.floating_base);
+  BOOST_TEST(r.free_joint == "free");
+  BOOST_TEST(r.bodies[r.base_body].name == "a");
+  BOOST_TEST_REQUIRE(r.model.num_joints() == 4);
+  const char* names[] = {"p_TX", "p_TY", "p_RZ", "k"};
+  const Vector3d axes[] = {Vector3d(1, 0, 0), Vector3d(0, 0, -1), Vector3d(0, 1, 0), Vector3d(1, 0, 0)};
+  for (int j = 0; j < 4; ++j) {
+    BOOST_TEST(r.model.joint(j).name == names[j]);
+    BOOST_TEST((r.model.joint(j).axis - axes[j]).norm() < 1e-12, names[j]);
+    BOOST_TEST((r.model.joint(j).anchor - Vector3d(1, 0, 1)).norm() < 1e-12, names[j]);
+  }
+  BOOST_TEST((r.model.joint(0).type == lego::kinematics::JointType::prismatic));
+  BOOST_TEST((r.model.joint(2).type == lego::kinematics::JointType::revolute));
+  BOOST_TEST(!r.model.joint(2).limited);
+  // An axis along −z: the half turn about x (MuJoCo's choice for the antiparallel case).
+  const Robot down = parse_urdf("<robot><link name='a'/><link name='b'/>" + joint("p", "planar", "a", "b", "<axis xyz='0 0 -1'/>") +
+                                "</robot>");
+  BOOST_TEST((down.model.joint(1).axis - Vector3d(0, -1, 0)).norm() < 1e-12);
+  BOOST_TEST((down.model.joint(2).axis - Vector3d(0, 0, -1)).norm() < 1e-12);
+}
+
 BOOST_AUTO_TEST_CASE(structural_errors) {
   const std::string lim = "<limit lower='-1' upper='1' effort='1' velocity='1'/>";
   struct Case {
@@ -122,7 +169,7 @@ BOOST_AUTO_TEST_CASE(structural_errors) {
       {"<robot><link name='a'/><link name='b'/>" + joint("j", "fixed", "a", "b") + joint("k", "fixed", "b", "a") + "</robot>",
        "cycle"},
       {"<robot><link name='a'/><link name='b'/>" + joint("j", "hinge", "a", "b") + "</robot>", "unknown joint type 'hinge'"},
-      {"<robot><link name='a'/><link name='b'/>" + joint("j", "floating", "a", "b") + "</robot>", "not supported"},
+      {"<robot><link name='a'/><link name='b'/>" + joint("j", "spherical", "a", "b") + "</robot>", "unknown joint type 'spherical'"},
       {"<robot><link name='a'/><link name='a'/></robot>", "duplicate link"},
       {"<robot><link name='a'/><link name='b'/>" + joint("j", "revolute", "a", "b") + "</robot>", "<limit>"},
       {"<robot><link name='a'/><link name='b'/>" + joint("j", "revolute", "a", "b", "<limit lower='x' upper='1'/>") + "</robot>",

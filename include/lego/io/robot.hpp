@@ -92,6 +92,9 @@ struct RobotTpl {
   bool floating_base = false;
   int base_body = 0;               // the first free joint's body, else the first (root) body
   std::string free_joint;          // its name (may be empty)
+  // What the file holds that the references (MuJoCo 2.2.2, urdfdom) accept and ignore, and lego
+  // ignored too: "file:line: what and why", in file order. Loading never fails for these.
+  std::vector<std::string> warnings;
 
   // Index of the body called `name`, or -1.
   int find_body(const std::string& body_name) const {
@@ -102,7 +105,7 @@ struct RobotTpl {
 
   // Every joint in the order MuJoCo numbers them (body by body, a body's joints in file order): a
   // ball joint is one entry (its first hinge's axis, which is the ball's axis), a free joint one entry
-  // with MuJoCo's axis (the body's z) and anchor (the body's origin).
+  // with MuJoCo's axis (world z) and anchor (the body's origin).
   std::vector<DeclaredJointTpl<Scalar>> declared_joints() const {
     std::vector<DeclaredJointTpl<Scalar>> out;
     std::size_t next_free = 0;
@@ -114,7 +117,7 @@ struct RobotTpl {
         d.name = F.name;
         d.type = DeclaredJointType::free;
         d.body = int(b);
-        d.axis = B.pose.R.col(2);
+        d.axis = Vector3<Scalar>::UnitZ();  // MuJoCo copies a free joint's axis (z) unrotated
         d.anchor = B.pose.p;
         d.limited = F.limited;
         d.lower = F.lower;

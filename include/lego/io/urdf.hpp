@@ -1,6 +1,10 @@
 #pragma once
-// URDF → Robot: links and joints (revolute, continuous, prismatic, fixed), origins (xyz, fixed-axis
-// rpy: R = Rz(yaw) Ry(pitch) Rx(roll)), axes (default 1 0 0, normalised), limits, mimic records.
+// URDF → Robot: links and joints (revolute, continuous, prismatic, fixed, floating, planar), origins
+// (xyz, fixed-axis rpy: R = Rz(yaw) Ry(pitch) Rx(roll)), axes (default 1 0 0, normalised), limits,
+// mimic records. As MuJoCo 2.2.2 imports them: a floating joint is a free joint (the Model keeps its
+// link at the file pose, like an MJCF free joint); a planar joint is two prismatic joints NAME_TX,
+// NAME_TY along the x and y of the minimal rotation taking z to the axis, then a revolute NAME_RZ
+// about the axis, all unlimited.
 // Only direct children <link>/<joint> of <robot> are read, so xacro leftovers, <gazebo>,
 // <transmission> (whose <joint> children are not joints) and vendor elements are skipped.
 // Fixed joints are merged: their child link is a body carried by the parent's last joint.
@@ -60,6 +64,16 @@ SE3Tpl<Scalar> origin(const Element* o) {
   return T;
 }
 
+// The minimal rotation taking z to the unit vector a (about z × a); a half turn about x for a = −z.
+template <class Scalar>
+Matrix3<Scalar> z_to(const Vector3<Scalar>& a) {
+  using std::atan2;
+  const Vector3<Scalar> c = Vector3<Scalar>::UnitZ().cross(a);
+  const Scalar s = c.norm();
+  const Vector3<Scalar> k = s < Scalar(1e-10) ? Vector3<Scalar>::UnitX() : Vector3<Scalar>(c / s);
+  return Eigen::AngleAxis<Scalar>(atan2(s, a.z()), k).toRotationMatrix();
+}
+
 template <class Scalar>
 RobotTpl<Scalar> read(const xml::Document& doc) {
   const Element& root = doc.root();
@@ -98,11 +112,9 @@ RobotTpl<Scalar> read(const xml::Document& doc) {
     JointRecord<Scalar>& J = joints[j];
     const Element& e = *J.element;
     const Attribute* type = e.attribute("type");
-    if (J.type != "revolute" && J.type != "continuous" && J.type != "prismatic" && J.type != "fixed") {
-      if (J.type == "floating" || J.type == "planar")
-        e.fail(*type, "joint type '" + J.type + "' is not supported (lego reads revolute, continuous, prismatic, fixed)");
-      e.fail(*type, "unknown joint type '" + J.type + "' (expected revolute, continuous, prismatic or fixed)");
-    }
+    if (J.type != "revolute" && J.type != "continuous" && J.type != "prismatic" && J.type != "fixed" &&
+        J.type != "floating" && J.type != "planar")
+      e.fail(*type, "unknown joint type '" + J.type + "' (expected revolute, continuous, prismatic, fixed, floating or planar)");
     for (const char* which : {"parent", "child"}) {
       const Element* c = e.child(which);
       if (!c) e.fail(std::string("joint '") + J.name + "': expected a <" + which + " link=...> element");
@@ -119,8 +131,8 @@ RobotTpl<Scalar> read(const xml::Document& doc) {
              joints[parent_joint[J.child]].name + "' and joint '" + J.name + "'");
     parent_joint[J.child] = int(j);
     J.origin = origin<Scalar>(e.child("origin"));
-    // Fixed joints ignore their axis (exporters write "0 0 0" there).
-    if (const Element* a = J.type == "fixed" ? nullptr : e.child("axis")) {
+    // Fixed and floating joints ignore their axis (exporters write "0 0 0" there).
+    if (const Element* a = J.type == "fixed" || J.type == "floating" ? nullptr : e.child("axis")) {
       if (const Attribute* xyz = a->attribute("xyz")) {
         J.axis = vector3<Scalar>(*a, *xyz);
         const Scalar n = J.axis.norm();
@@ -182,7 +194,29 @@ RobotTpl<Scalar> read(const xml::Document& doc) {
     }
     const int b = builder.add_body(std::string(link.value_or("name", "")), parent_body, pose, link.location().line);
     link_body[it.link] = b;
-    if (it.joint >= 0 && joints[it.joint].type != "fixed") {
+    if (it.joint >= 0 && joints[it.joint].type == "floating") {
+      const JointRecord<Scalar>& J = joints[it.joint];
+      robot.free_joints.push_back({b, J.name, false, Scalar(0), Scalar(0)});
+      if (!robot.floating_base) {
+        robot.floating_base = true;
+        robot.base_body = b;
+        robot.free_joint = J.name;
+      }
+    } else if (it.joint >= 0 && joints[it.joint].type == "planar") {
+      const JointRecord<Scalar>& J = joints[it.joint];
+      const Matrix3<Scalar> Rz = pose.R * z_to(J.axis);
+      const std::size_t line = J.element->location().line;
+      const char* suffix[3] = {"_TX", "_TY", "_RZ"};
+      for (int k = 0; k < 3; ++k) {
+        kinematics::JointTpl<Scalar> K;
+        K.name = J.name + suffix[k];
+        K.type = k < 2 ? kinematics::JointType::prismatic : kinematics::JointType::revolute;
+        K.axis = Rz.col(k);
+        K.anchor = pose.p;
+        const int mj = builder.add_joint(b, std::move(K), {-1, doc.file(), line, -1, Scalar(0), Scalar(0), false});
+        if (k == 2) model_joint[it.joint] = mj;
+      }
+    } else if (it.joint >= 0 && joints[it.joint].type != "fixed") {
       const JointRecord<Scalar>& J = joints[it.joint];
       kinematics::JointTpl<Scalar> K;
       K.name = J.name;
@@ -209,11 +243,22 @@ RobotTpl<Scalar> read(const xml::Document& doc) {
   for (std::size_t j = 0; j < joints.size(); ++j) {
     const JointRecord<Scalar>& J = joints[j];
     if (!J.mimic) continue;
+    // urdfdom requires the leader's name and checks nothing else; MuJoCo ignores <mimic>. A mimic that
+    // cannot couple anything is ignored with a warning, as they load such files.
     const Attribute& leader = required(*J.mimic, "joint");
     const auto it = joint_index.find(leader.value);
-    if (it == joint_index.end() || model_joint[it->second] < 0)
-      J.mimic->fail(leader, "mimic joint '" + std::string(leader.value) + "' is not a moving joint of this robot");
-    if (model_joint[j] < 0) continue;  // a fixed joint mimicking another moves nothing
+    auto warn = [&](const std::string& why) {
+      robot.warnings.push_back(doc.file() + ":" + std::to_string(J.mimic->location().line) + ": <mimic> of joint '" + J.name +
+                               "' ignored: " + why);
+    };
+    if (model_joint[j] < 0) {
+      warn("a fixed or floating joint cannot follow another");
+      continue;
+    }
+    if (it == joint_index.end() || model_joint[it->second] < 0) {
+      warn("its leader '" + std::string(leader.value) + "' is not a moving joint of this robot, so the joint moves on its own");
+      continue;
+    }
     robot.mimics.push_back({model_joint[j], model_joint[it->second], Scalar(J.mimic->number_or("multiplier", 1)),
                             Scalar(J.mimic->number_or("offset", 0))});
   }

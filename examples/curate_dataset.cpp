@@ -1,15 +1,21 @@
-// curate_dataset [--robots DIR] [--curation DIR] [--out DIR]
-// Curates every robot of ROBOTS.tsv (next to DIR, else inside it) and writes, under --out:
+// curate_dataset [--robots DIR] [--curation DIR] [--out DIR | --gallery DIR]
+// Curates every robot of ROBOTS.tsv (next to DIR, else inside it; "id<TAB>file[<TAB>R P Y]", the
+// optional roll pitch yaw taking the file's world to x forward, z up for automatic curation) and
+// writes, under --out:
 //   data/robots_screw.csv   id, then the 120 screw values (torso, neck, right arm; ωx ωy ωz qx qy qz per slot)
 //   data/robots_dh.csv      id, then the 105 DH values (θ d a α τ per slot, the right TCP last)
 //   docs/robots/<id>.svg    front and side views of the curated upper body at the A-pose and of its decoded design
 //   docs/robots.md          the gallery: thumbnails, joints per group, N_tot, scale, arm asymmetry
 // Defaults: the shared robots folder, the repo's data/curation, the repo root. A robot without a
-// curation file is curated automatically (design/auto_curate.hpp). Values carry 17 significant
-// digits so the files regenerate byte for byte (ctest design_dataset_is_current).
+// curation file is curated automatically (design/auto_curate.hpp), or refused with the reason (no
+// arms, one arm, more joints than a group's slots), which the log and the gallery say. --gallery DIR
+// writes only the gallery, DIR/robots.md and DIR/robots/<id>.svg (docs/wild: the robots of
+// tests/data/wild). Values carry 17 significant digits so the files regenerate byte for byte (ctest
+// design_dataset_is_current). Exit 1 when a robot could not be read or curated (a refusal is an answer).
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -23,20 +29,31 @@ using namespace lego::design;
 
 namespace {
 
-// ROBOTS.tsv: id, tab, main model file; '#' starts a comment line.
-std::vector<std::pair<std::string, std::string>> read_robot_list(const fs::path& robots) {
+struct Entry {
+  std::string id, file;
+  Eigen::Vector3d rotation = Eigen::Vector3d::Zero();
+};
+
+// ROBOTS.tsv: id, tab, main model file[, tab, "R P Y"]; '#' starts a comment line.
+std::vector<Entry> read_robot_list(const fs::path& robots) {
   fs::path tsv = robots.parent_path() / "ROBOTS.tsv";
   if (!fs::exists(tsv)) tsv = robots / "ROBOTS.tsv";
   std::ifstream in(tsv);
   if (!in) throw Error("curate_dataset: expected ROBOTS.tsv next to or inside " + robots.string());
-  std::vector<std::pair<std::string, std::string>> list;
+  const std::string tsv_name = tsv.string();
+  std::vector<Entry> list;
   std::string line;
-  while (std::getline(in, line)) {
+  for (std::size_t number = 1; std::getline(in, line); ++number) {
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (line.empty() || line[0] == '#') continue;
-    const std::size_t tab = line.find('\t');
-    if (tab == std::string::npos) throw Error("curate_dataset: " + tsv.string() + ": expected 'id<TAB>file' in '" + line + "'");
-    list.emplace_back(line.substr(0, tab), line.substr(tab + 1));
+    std::vector<std::string> f;
+    std::istringstream ls(line);
+    for (std::string x; std::getline(ls, x, '\t');) f.push_back(x);
+    if (f.size() < 2 || f.size() > 3)
+      throw ParseError(tsv_name, number, 1, "expected 'id<TAB>file' or 'id<TAB>file<TAB>R P Y', got '" + line + "'");
+    Entry e{f[0], f[1]};
+    if (f.size() == 3) to_finite_doubles(f[2], e.rotation.data(), 3, {&tsv_name, number, f[0].size() + f[1].size() + 3}, "the rotation R P Y");
+    list.push_back(std::move(e));
   }
   return list;
 }
@@ -59,6 +76,7 @@ DecodedDesign curated_body(const ScrewFeatures& f) {
 int main(int argc, char** argv) {
   std::string robots_dir = std::string(LEGO_SHARED_DATA_DIR) + "/robots", curation_dir = std::string(LEGO_SOURCE_DIR) + "/data/curation",
               out_dir = LEGO_SOURCE_DIR;
+  std::string gallery_dir;
   bool quiet = false;
   lego_examples::cli::Parser p("curate_dataset",
                                "Curates every robot of ROBOTS.tsv and writes the dataset (data/robots_screw.csv,\n"
@@ -67,9 +85,13 @@ int main(int argc, char** argv) {
   p.value("--curation", curation_dir, "DIR", "the curation files <id>.xml (a robot without one is curated automatically)")
       .defaults("data/curation of the source tree");
   p.out(out_dir, "the root data/ and docs/ are written under").defaults("the source tree");
+  p.value("--gallery", gallery_dir, "DIR", "write only the gallery: DIR/robots.md and DIR/robots/<id>.svg");
   p.quiet(quiet);
   p.parse(argc, argv);
+  if (!gallery_dir.empty() && p.given("--out")) p.fail("give --out or --gallery, not both");
   const fs::path robots = robots_dir, curation = curation_dir, out = out_dir;
+  const bool gallery_only = !gallery_dir.empty();
+  const fs::path pictures = gallery_only ? fs::path(gallery_dir) / "robots" : out / "docs" / "robots";
   using lego_examples::cli::write_file;
   lego_examples::Progress progress("curate_dataset", quiet);
   try {
@@ -85,7 +107,8 @@ int main(int argc, char** argv) {
     std::vector<report::GalleryRow> rows;
     const auto list = read_robot_list(robots);
     progress.begin("curating " + std::to_string(list.size()) + " robots");
-    for (const auto& [id, file] : list) {
+    for (const Entry& entry : list) {
+      const std::string& id = entry.id;
       report::GalleryRow row;
       row.id = id;
       try {
@@ -97,8 +120,9 @@ int main(int argc, char** argv) {
           robot = io::load_robot((robots / id / c.file).string());
           row.source = "file";
         } else {
-          robot = io::load_robot((robots / id / file).string());
-          c = auto_curate(robot, id, file);
+          robot = io::load_robot((robots / id / entry.file).string());
+          for (const std::string& w : robot.warnings) progress.note(id + ": warning: " + w);
+          c = auto_curate(robot, id, entry.file, entry.rotation);
           row.source = "automatic";
         }
         const CuratedRobot r = resolve(c, std::move(robot));
@@ -117,11 +141,15 @@ int main(int argc, char** argv) {
         const report::Drawing body = report::draw_design(curated_body(f));
         original.segments.insert(original.segments.end(), body.segments.begin(), body.segments.end());
         original.dots = body.dots;
-        write_file(out / "docs" / "robots" / (id + ".svg"),
+        write_file(pictures / (id + ".svg"),
                    report::robot_svg(id, {{original, id + " (curated)"}, {report::draw_design(decoded), "decoded, mirrored"}}));
         screw.ids.push_back(id);
         screw_rows.push_back(half_vector(f));
         dh_rows.push_back(dh_vector(features_dh));
+      } catch (const CurationRefused& e) {
+        row.source = "refused";
+        row.failure = std::string("refused (") + refusal_name(e.reason()) + "): " + e.what();
+        progress.note(id + ": " + row.failure);
       } catch (const Error& e) {
         row.failure = e.what();
         progress.warn(id + ": " + e.what());
@@ -137,13 +165,19 @@ int main(int argc, char** argv) {
       screw.values.row(Eigen::Index(i)) = screw_rows[i].transpose();
       dh.values.row(Eigen::Index(i)) = dh_rows[i].transpose();
     }
-    write_file(out / "data" / "robots_screw.csv", io::csv_table_text(screw, "%.17g"));
-    write_file(out / "data" / "robots_dh.csv", io::csv_table_text(dh, "%.17g"));
-    write_file(out / "docs" / "robots.md", report::robot_gallery_md(rows));
-    int failed = 0, automatic = 0;
-    for (const auto& row : rows) failed += !row.failure.empty(), automatic += row.source == "automatic";
-    std::printf("curate_dataset: %zu robots, %d failed, %d curated automatically; wrote %s\n", rows.size(), failed, automatic,
-                out.string().c_str());
+    if (gallery_only) {
+      write_file(fs::path(gallery_dir) / "robots.md",
+                 report::robot_gallery_md(rows, "Written by `curate_dataset --robots " + robots.string() + " --gallery " + gallery_dir + "`"));
+    } else {
+      write_file(out / "data" / "robots_screw.csv", io::csv_table_text(screw, "%.17g"));
+      write_file(out / "data" / "robots_dh.csv", io::csv_table_text(dh, "%.17g"));
+      write_file(out / "docs" / "robots.md", report::robot_gallery_md(rows));
+    }
+    int failed = 0, automatic = 0, refused = 0;
+    for (const auto& row : rows)
+      failed += !row.failure.empty() && row.source != "refused", automatic += row.source == "automatic", refused += row.source == "refused";
+    std::printf("curate_dataset: %zu robots, %d curated automatically, %d refused, %d failed; wrote %s\n", rows.size(), automatic,
+                refused, failed, (gallery_only ? fs::path(gallery_dir) : out).string().c_str());
     return failed ? 1 : 0;
   } catch (const Error& e) {
     std::fprintf(stderr, "curate_dataset: %s\n", e.what());

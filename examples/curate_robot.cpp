@@ -84,6 +84,9 @@ int main(int argc, char** argv) {
     try {
       automatic = propose_curation(robot, id, basename_of(file), rpy);
       have_automatic = true;
+    } catch (const CurationRefused& e) {
+      if (curation_file.empty()) throw;
+      automatic_error = std::string("refused (") + refusal_name(e.reason()) + "): " + e.what();
     } catch (const lego::Error& e) {
       automatic_error = e.what();
     }
@@ -105,7 +108,7 @@ int main(int argc, char** argv) {
     // JOI in the canonical frame, relative to the base body.
     lego::kinematics::Data data(robot.model);
     lego::kinematics::fk(robot.model, data, a.q);
-    const Eigen::Vector3d base = r.rotation * data.frame_pose[robot.bodies[r.base_body].frame].p;
+    const Eigen::Vector3d base = r.base_point(data);
     std::printf("joints of interest (canonical frame, base-relative, m)\n");
     for (Side s : {Side::left, Side::right}) {
       const ArmPoints& p = a.points[int(s)];
@@ -155,6 +158,9 @@ int main(int argc, char** argv) {
       lego_examples::cli::write_file(out_file, write_curation(c));
       std::printf("wrote %s\n", out_file.c_str());
     }
+  } catch (const CurationRefused& e) {
+    std::fprintf(stderr, "curate_robot: refused (%s): %s\n", refusal_name(e.reason()), e.what());
+    return 1;
   } catch (const lego::Error& e) {
     std::fprintf(stderr, "curate_robot: %s\n", e.what());
     return 1;

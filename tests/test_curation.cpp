@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "lego/design/auto_curate.hpp"
+#include "lego/design/screw_features.hpp"
 #include "lego/io/load_robot.hpp"
 
 using namespace lego::design;
@@ -115,6 +116,23 @@ BOOST_AUTO_TEST_CASE(bad_curations_say_what_is_wrong) {
   expect_error<InvalidArgument>(replace(toy_curation, "hand=\"r_hand\"", "hand=\"r_palm\""), "no body 'r_palm'", true);
   expect_error<ParseError>(replace(toy_curation, "<group name=\"torso\"/>", "<group name=\"wrist\"/>"), "expected torso or neck outside <arm>",
                            false);
+  // The taxonomy's order along the chain: a wrist proximal to the elbow, an arm joint of the other
+  // arm, a hand the arm does not carry, a neck that carries an arm.
+  const std::string wrist_first = replace(replace(toy_curation, "<group name=\"shoulder\"><joint name=\"l_shoulder_pitch\"/><joint name=\"l_shoulder_roll\"/></group>",
+                                                  "<group name=\"shoulder\"><joint name=\"l_shoulder_pitch\"/></group>"),
+                                          "<group name=\"elbow\"><joint name=\"l_elbow\"/></group>",
+                                          "<group name=\"elbow\"><joint name=\"l_elbow\"/></group><group name=\"wrist\"><joint name=\"l_shoulder_roll\"/></group>");
+  expect_error<InvalidArgument>(wrist_first, "l_wrist: joint 'l_shoulder_roll' does not follow 'l_elbow' along one chain", true);
+  const std::string swapped = replace(replace(replace(toy_curation, "<joint name=\"l_elbow\"/>", "@"), "<joint name=\"r_elbow\"/>",
+                                                     "<joint name=\"l_elbow\"/>"),
+                                             "@", "<joint name=\"r_elbow\"/>");  // each arm's elbow on the other arm
+  expect_error<InvalidArgument>(swapped, "l_elbow: joint 'r_elbow' does not follow 'l_shoulder_roll'", true);
+  expect_error<InvalidArgument>(replace(toy_curation, "hand=\"r_hand\"", "hand=\"l_hand\""), "r_hand 'l_hand' is not carried by the arm's last joint 'r_elbow'",
+                                true);
+  expect_error<InvalidArgument>(replace(replace(toy_curation, "<group name=\"torso\"/>", "<group name=\"neck\"><joint name=\"l_shoulder_pitch\"/></group>"),
+                                        "<group name=\"shoulder\"><joint name=\"l_shoulder_pitch\"/><joint name=\"l_shoulder_roll\"/></group>",
+                                        "<group name=\"shoulder\"><joint name=\"l_shoulder_roll\"/></group>"),
+                                "neck joint 'l_shoulder_pitch' carries the l_arm", true);
 }
 
 // On the toy the A-pose is known in closed form: roll ±30° about x, pitch 0, elbow straight (0).
@@ -240,7 +258,7 @@ BOOST_AUTO_TEST_CASE(every_committed_robot_is_curated_and_in_its_apose) {
       BOOST_TEST(a.within_limits);
       lego::kinematics::Data data(robot.model);
       lego::kinematics::fk(robot.model, data, r.apose);
-      const Eigen::Vector3d base = r.rotation * data.frame_pose[robot.bodies[r.base_body].frame].p;
+      const Eigen::Vector3d base = r.base_point(data);
       const double shoulder_to_base = ((a.points[0].shoulder + a.points[1].shoulder) / 2 - base).norm();
       for (Side s : {Side::left, Side::right}) {
         const AposeArmResidual& e = a.arms[int(s)];
@@ -297,4 +315,104 @@ BOOST_AUTO_TEST_CASE(every_committed_robot_is_curated_and_in_its_apose) {
   }
   BOOST_TEST(robots == 29);
   BOOST_TEST_MESSAGE("automatic curation agrees on " << agree_total << "/" << 14 * robots << " groups (reported " << reported_total << ")");
+}
+
+// Robot files from the wild (tests/data/wild: public models not in the shared data, answers written
+// by hand before the curator ran on them, expected.tsv): every robot is curated joint by joint as the
+// answer says — the base and the 14 groups exactly — or refused
+// for the answer's reason; a file no reader loads is a ParseError.
+namespace {
+
+struct WildAnswer {
+  std::string base, refusal;  // refusal: no_arms / one_arm / too_many / other / unreadable, or empty
+  std::map<std::string, std::vector<std::string>> groups;  // "torso", "neck", "left.elbow", ...
+};
+
+std::vector<std::string> words(const std::string& text) {
+  std::vector<std::string> out;
+  std::istringstream in(text);
+  for (std::string w; in >> w;) out.push_back(w);
+  return out;
+}
+
+std::map<std::string, WildAnswer> wild_answers(const std::string& path) {
+  std::map<std::string, WildAnswer> out;
+  std::ifstream in(path);
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty() || line[0] == '#') continue;
+    std::vector<std::string> f;
+    std::istringstream ls(line);
+    for (std::string x; std::getline(ls, x, '\t');) f.push_back(x);
+    BOOST_REQUIRE_MESSAGE(f.size() == 4u, path << ": expected 4 tab-separated fields in '" << line << "'");
+    WildAnswer& a = out[f[0]];
+    if (f[2] == "base") a.base = f[3];
+    else if (f[2] == "refused") a.refusal = f[3].substr(0, f[3].find(':'));
+    else {
+      const std::string key = f[1] == "-" ? f[2] : f[1] + "." + f[2];
+      a.groups[key] = f[3] == "-" ? std::vector<std::string>{} : words(f[3]);
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(wild_robots_are_curated_as_a_person_would_or_refused_with_the_reason) {
+  const std::string dir = std::string(LEGO_SOURCE_DIR) + "/tests/data/wild";
+  const std::map<std::string, WildAnswer> answers = wild_answers(dir + "/expected.tsv");
+  std::ifstream list(dir + "/ROBOTS.tsv");
+  int robots = 0, curated = 0, refused = 0;
+  for (std::string line; std::getline(list, line);) {
+    if (line.empty() || line[0] == '#') continue;
+    std::vector<std::string> f;
+    std::istringstream ls(line);
+    for (std::string x; std::getline(ls, x, '\t');) f.push_back(x);
+    const std::string &id = f.at(0), &file = f.at(1);
+    Eigen::Vector3d rotation = Eigen::Vector3d::Zero();  // the file's frame as a person reads it
+    if (f.size() > 2) {
+      const auto v = words(f[2]);
+      BOOST_REQUIRE(v.size() == 3u);
+      for (int k = 0; k < 3; ++k) rotation[k] = std::stod(v[std::size_t(k)]);
+    }
+    BOOST_TEST_CONTEXT("wild robot " << id) {
+      ++robots;
+      BOOST_REQUIRE_MESSAGE(answers.count(id), "expected.tsv has no answer for " << id);
+      const WildAnswer& a = answers.at(id);
+      const std::string path = dir + "/" + id + "/" + file;
+      if (a.refusal == "unreadable") {
+        BOOST_CHECK_THROW(lego::io::load_robot(path), lego::ParseError);
+        ++refused;
+        continue;
+      }
+      const lego::io::Robot robot = lego::io::load_robot(path);
+      if (!a.refusal.empty()) {
+        try {
+          propose_curation(robot, id, file, rotation);
+          BOOST_ERROR("curated, but the answer is: refused " << a.refusal);
+        } catch (const CurationRefused& e) {
+          BOOST_TEST(refusal_name(e.reason()) == a.refusal, e.what());
+          BOOST_TEST(std::string(e.what()).find(id) != std::string::npos, e.what());
+        }
+        ++refused;
+        continue;
+      }
+      const Curation c = auto_curate(robot, id, file, rotation);
+      BOOST_TEST(c.base == a.base);
+      BOOST_TEST(a.groups.size() == 14u);
+      BOOST_TEST(c.torso == a.groups.at("torso"));
+      BOOST_TEST(c.neck == a.groups.at("neck"));
+      for (Side s : {Side::left, Side::right})
+        for (int g = int(Group::girdle); g <= int(Group::wrist); ++g) {
+          const std::string key = std::string(s == Side::left ? "left." : "right.") + std::string(group_name(Group(g)));
+          BOOST_TEST(c.group(Group(g), s) == a.groups.at(key), key);
+        }
+      // The curation is usable: it resolves and encodes (a scale, every slot finite).
+      const ScrewFeatures f = encode_screw(resolve(c, robot));
+      BOOST_TEST(f.scale > 0.0);
+      BOOST_TEST(f.slots.allFinite());
+      ++curated;
+    }
+  }
+  BOOST_TEST(robots >= 15);
+  BOOST_TEST_MESSAGE(robots << " wild robots: " << curated << " curated, " << refused << " refused");
 }

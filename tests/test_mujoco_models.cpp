@@ -49,6 +49,7 @@ std::vector<Entry> robots(const std::string& tsv, const std::string& dir) {
     if (line.empty() || line[0] == '#') continue;
     const auto tab = line.find('\t');
     std::string file = line.substr(tab + 1);
+    file = file.substr(0, file.find('\t'));  // a third column (a frame rotation) is the curator's
     while (!file.empty() && (file.back() == '\r' || file.back() == ' ')) file.pop_back();
     out.push_back({line.substr(0, tab), dir + "/" + line.substr(0, tab) + "/" + file});
   }

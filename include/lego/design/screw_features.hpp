@@ -64,11 +64,8 @@ ScrewFeaturesTpl<S> encode_screw(const CuratedRobotTpl<S>& robot) {
   kinematics::DataTpl<S> data(model);
   kinematics::fk(model, data, robot.apose);
   const Matrix3<S>& R = robot.rotation;
-  const auto origin = [&](int body) -> Vector3<S> {
-    return R * data.frame_pose[robot.robot.bodies[body].frame].p;
-  };
   ScrewFeaturesTpl<S> f;
-  f.base = origin(robot.base_body);
+  f.base = robot.base_point(data);
   for (Side side : {Side::left, Side::right}) {  // the hand point: curation's hand_point on the hand body
     const SE3Tpl<S>& H = data.frame_pose[robot.robot.bodies[robot.hand_body[int(side)]].frame];
     const Vector3<S> hand_point = robot.curation.arms[int(side)].hand_point.template cast<S>();

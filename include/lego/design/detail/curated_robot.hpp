@@ -13,6 +13,7 @@
 #include "lego/core/types.hpp"
 #include "lego/design/taxonomy.hpp"
 #include "lego/io/robot.hpp"
+#include "lego/kinematics/data.hpp"
 #include "lego/lie/so3.hpp"
 
 namespace lego::design {
@@ -51,16 +52,24 @@ struct Curation {
   }
 };
 
+// The base name meaning the file's own origin when no body has that name.
+inline constexpr const char* world_body = "world";
+
 // The curation resolved against the loaded robot, in the robot's Scalar.
 template <class Scalar>
 struct CuratedRobotTpl {
   Curation curation;
   io::RobotTpl<Scalar> robot;
   VectorX<Scalar> apose;                 // every model joint's value at the A-pose
-  int base_body = -1;
+  int base_body = -1;                    // -1: the file's origin (curation base "world")
   std::array<int, 2> hand_body{-1, -1};  // by Side
   std::array<int, full_slots> slots;     // full-layout slot → model joint, -1 = empty
   Matrix3<Scalar> rotation = Matrix3<Scalar>::Identity();  // file world → canonical frame
+
+  // The base's origin in the canonical frame, from forward kinematics `data` of robot.model.
+  Vector3<Scalar> base_point(const kinematics::DataTpl<Scalar>& data) const {
+    return base_body < 0 ? Vector3<Scalar>::Zero() : Vector3<Scalar>(rotation * data.frame_pose[robot.bodies[base_body].frame].p);
+  }
 };
 using CuratedRobot = CuratedRobotTpl<double>;
 
@@ -88,7 +97,8 @@ CuratedRobotTpl<S> resolve(const Curation& curation, io::RobotTpl<S> robot) {
     if (b < 0) throw InvalidArgument(who + "no body '" + name + "' in " + robot.file);
     return b;
   };
-  r.base_body = body_index(curation.base);
+  // "world" without a body of that name: the file's origin (two arms mounted on a table).
+  r.base_body = curation.base == world_body && robot.find_body(world_body) < 0 ? -1 : body_index(curation.base);
   for (Side s : {Side::left, Side::right}) r.hand_body[int(s)] = body_index(curation.arms[int(s)].hand);
   r.slots.fill(-1);
   std::vector<char> used(robot.model.num_joints(), 0);
@@ -108,6 +118,50 @@ CuratedRobotTpl<S> resolve(const Curation& curation, io::RobotTpl<S> robot) {
       }
     }
   }
+  // The taxonomy's order: the torso one chain from the base; each arm one chain after it, girdle →
+  // shoulder → upper arm → elbow → forearm → wrist, to its hand; the neck after the torso and off
+  // both arms. A wrist proximal to the elbow, or a joint of another branch, is an error.
+  const kinematics::ModelTpl<S>& m = robot.model;
+  auto below = [&](int a, int b) {  // joint b is joint a or below it
+    for (; b >= 0; b = m.joint(b).parent)
+      if (a == b) return true;
+    return false;
+  };
+  auto chain = [&](const std::vector<int>& js, int after, const std::string& what) {
+    for (int j : js) {
+      if ((after >= 0 && !below(after, j)) || after == j)
+        throw InvalidArgument(who + what + ": joint '" + m.joint(j).name + "' does not follow '" + m.joint(after).name +
+                              "' along one chain from the base (the taxonomy's order: torso, then girdle, shoulder, upper arm, "
+                              "elbow, forearm, wrist)");
+      after = j;
+    }
+    return after;
+  };
+  auto slots_of = [&](Group g, Side side) {
+    std::vector<int> js;
+    for (int k = 0; k < slot_count(g); ++k)
+      if (const int j = r.slots[full_offset(g, side) + k]; j >= 0) js.push_back(j);
+    return js;
+  };
+  const int torso_end = chain(slots_of(Group::torso, Side::right), -1, "torso");
+  for (Side s : {Side::left, Side::right}) {
+    int last = torso_end;
+    for (int g = int(Group::girdle); g <= int(Group::wrist); ++g)
+      last = chain(slots_of(Group(g), s), last, std::string(side_prefix(s)) + std::string(group_name(Group(g))));
+    if (last >= 0 && last != torso_end) {
+      const int carrier = robot.bodies[r.hand_body[int(s)]].carrier;
+      if (!(carrier >= 0 && below(last, carrier)))
+        throw InvalidArgument(who + std::string(side_prefix(s)) + "hand '" + curation.arms[int(s)].hand +
+                              "' is not carried by the arm's last joint '" + m.joint(last).name + "'");
+    }
+  }
+  const std::vector<int> neck = slots_of(Group::neck, Side::right);
+  chain(neck, torso_end, "neck");
+  for (int j : neck)
+    for (Side s : {Side::left, Side::right})
+      for (int a : slots_of(Group::elbow, s))
+        if (below(j, a))
+          throw InvalidArgument(who + "neck joint '" + m.joint(j).name + "' carries the " + std::string(side_prefix(s)) + "arm");
   r.apose = robot.model.reference_configuration();
   for (const auto& [name, q] : curation.pose) r.apose[joint_index(name)] = S(q);
   r.rotation = curation_rotation<S>(curation.rotation_rpy);

@@ -6,8 +6,9 @@
 //     closure, wheel, leg, sensor or eye joint; then legs by geometry: the chain to a tip whose
 //     carried bodies reach the lowest tenth of the robot's height, a quarter of it below the base, and
 //     that leaves the other chains no higher than the base (a hip, not a shoulder) is a leg.
-//  2. Base: the root body (the free joint's body for a floating robot), past roots whose only child
-//     is welded to them; "world" (the file's origin) when the file has several root bodies.
+//  2. Base: the root body (the free joint's body for a floating robot, the body a planar base's yaw
+//     turns), past roots whose only child is welded to them; "world" (the file's origin) when the
+//     file has several root bodies.
 //  3. Limbs: the tips of the candidate-joint tree with at least 3 joints on their chain, the head
 //     (a tip named head/neck) aside. None: no_arms; limbs on one side of the base only, or one
 //     chain: one_arm. The left (right) arm is the limb whose joints lie, on average, at y > 0 (< 0)
@@ -249,12 +250,33 @@ Curation propose_curation(const io::RobotTpl<S>& robot, const std::string& id, c
   for (int j = 0; j < n; ++j)
     kept[j] = m.joint(j).type == kinematics::JointType::revolute && !follower[j] && !detail::excluded_joint_name(m.joint(j).name);
 
-  // Base body: the root (or the free joint's body), past roots whose only child is welded to them
-  // (world, footprint and dummy links: everything hangs from the child); the file's origin ("world")
-  // when the file has several roots (two arms on a table).
+  int planar_base = -1;
+  // A planar mobile base (two orthogonal horizontal slides, then a yaw about the vertical, nothing
+  // else before them: MJCF planar_x/y/theta, URDF planar joints) moves the whole robot: its yaw is
+  // not a waist, and the base is the body it turns.
+  for (int j = 0; j < n; ++j) {
+    if (m.joint(j).type != kinematics::JointType::revolute || abs(S((R * m.joint(j).axis).z())) < S(0.99)) continue;
+    std::vector<Vector3<S>> slides;
+    bool only_slides = true;
+    for (int a = m.joint(j).parent; a >= 0; a = m.joint(a).parent) {
+      if (m.joint(a).type != kinematics::JointType::prismatic) only_slides = false;
+      else slides.push_back(R * m.joint(a).axis);
+    }
+    bool planar = false;
+    for (std::size_t a = 0; a < slides.size(); ++a)
+      for (std::size_t b = a + 1; b < slides.size(); ++b)
+        planar = planar || (abs(slides[a].z()) < S(0.01) && abs(slides[b].z()) < S(0.01) && abs(slides[a].dot(slides[b])) < S(0.01));
+    if (only_slides && planar) {
+      kept[j] = 0;
+      planar_base = robot.sources[j].body;
+    }
+  }
+  // Base body: the root (the free joint's body, the planar base's body), past roots whose only child
+  // is welded to them (world, footprint and dummy links: everything hangs from the child); the file's
+  // origin ("world") when the file has several roots (two arms on a table).
   int roots = 0;
   for (const auto& b : robot.bodies) roots += b.parent < 0;
-  int base = robot.base_body;
+  int base = planar_base >= 0 ? planar_base : robot.base_body;
   for (;;) {
     std::vector<int> children;
     for (std::size_t b = 0; b < robot.bodies.size(); ++b)
@@ -262,7 +284,7 @@ Curation propose_curation(const io::RobotTpl<S>& robot, const std::string& id, c
     if (children.size() == 1 && robot.bodies[children[0]].joints.empty()) base = children[0];
     else break;
   }
-  const bool world_base = roots > 1 && !robot.floating_base;
+  const bool world_base = roots > 1 && !robot.floating_base && planar_base < 0;
   const Vector3<S> base_p = world_base ? Vector3<S>::Zero() : Vector3<S>(R * robot.bodies[base].pose.p);
 
   auto chain_of = [&](int j) {
@@ -399,6 +421,8 @@ Curation propose_curation(const io::RobotTpl<S>& robot, const std::string& id, c
   }
 
   // Neck.
+  const int arm_root[2] = {common < chains[0].size() ? chains[0][common] : chains[0].back(),
+                           common < chains[1].size() ? chains[1][common] : chains[1].back()};
   int head = -1;
   S head_z = -ScalarTraits<S>::infinity();
   for (int t : tips) {
@@ -408,6 +432,9 @@ Curation propose_curation(const io::RobotTpl<S>& robot, const std::string& id, c
     bool named = false;
     for (int j : ch)
       if (detail::contains_any(detail::lower(m.joint(j).name), {"head", "neck"})) named = true;
+    // An unnamed head must sit above both shoulders (a wheel's steering chain is not a neck).
+    const S shoulders = std::min(S((R * m.joint(arm_root[0]).anchor).z()), S((R * m.joint(arm_root[1]).anchor).z()));
+    if (!named && !(S((R * m.joint(t).anchor).z()) > shoulders)) continue;
     const S z = S((R * m.joint(t).anchor).z()) + (named ? S(1e6) : S(0));
     if (z > head_z) head_z = z, head = t;
   }

@@ -2,9 +2,14 @@
 // the 20-joint test humanoid (a Model), and decoded designs (decode + retarget + PA-MPJPE) of curated
 // robots; then a batch of designs on 1 and 2 threads (opt::evaluate_batch), which must give
 // identical values — the run aborts otherwise. Target: ≤ 5 ms per motion on one core.
+// BM_Evaluate_LatentUniform: the designs the search really evaluates — decoded from a fixed seeded set
+// of uniform samples of the paper's latent box (Screw + IsoAE, trained as reproduce_paper trains it),
+// and the Baseline's uniform 120-D samples — per retargeted frame, with the IK iterations per frame
+// as a histogram and the IK statuses, so the cost is explained, not guessed.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -12,7 +17,10 @@
 #include "../tests/support/random_models.hpp"
 #include "lego/design/curation.hpp"
 #include "lego/design/screw_features.hpp"
+#include "lego/io/csv.hpp"
 #include "lego/opt/batch_evaluate.hpp"
+#include "lego/opt/box.hpp"
+#include "lego/pipeline/experiments.hpp"
 #include "lego/pipeline/objective.hpp"
 
 using namespace lego;
@@ -98,6 +106,82 @@ void BM_Objective_Batch(benchmark::State& state) {
   report(state, int(X.cols()));
 }
 BENCHMARK(BM_Objective_Batch)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The paper's latent models, trained once as reproduce_paper trains them (seeded: the same models).
+const pipeline::LatentModels& latent_models() {
+  static const pipeline::LatentModels models = [] {
+    const std::string data = std::string(LEGO_SOURCE_DIR) + "/data/";
+    const Eigen::MatrixXd screw = io::load_csv_table(data + "robots_screw.csv").values.transpose();
+    const Eigen::MatrixXd dh = io::load_csv_table(data + "robots_dh.csv").values.transpose();
+    return pipeline::train_latent_models(screw, dh, pipeline::LatentTrainOptions{});
+  }();
+  return models;
+}
+
+// J of 32 fixed uniform samples of method m's box on the motion set, each design timed on its own:
+// counters us_per_frame (median over the designs; also the mean and the slowest), the share of frames
+// by IK iterations (it_1, it_2_3, it_4_7, it_8_15, it_16_31, it_32_up) and by status, N_tot's mean.
+void BM_Evaluate_LatentUniform(benchmark::State& state) {
+  const pipeline::Method m = pipeline::Method(state.range(0));
+  const int samples = 32, d = pipeline::method_dim(m);
+  const opt::Box box = opt::Box::cube(d, -pipeline::paper_box_half_width, pipeline::paper_box_half_width);
+  Eigen::MatrixXd Z(d, samples);
+  Rng rng(20261217);
+  for (int i = 0; i < samples; ++i) opt::sample_uniform(box, rng, Z.col(i));
+  const pipeline::MotionSet set{"set", motions()};
+  const pipeline::LatentModels& models = latent_models();
+  pipeline::ObjectiveWorkspace ws;
+  std::vector<double> us_per_frame(std::size_t(samples), 0);
+  std::array<double, 6> bins{};
+  std::array<double, retarget::num_ik_statuses> statuses{};
+  double frames = 0, n_tot = 0, failed = 0;
+  for (auto _ : state) {
+    bins.fill(0);
+    statuses.fill(0);
+    frames = n_tot = failed = 0;
+    for (int i = 0; i < samples; ++i) {
+      const auto t0 = std::chrono::steady_clock::now();
+      const pipeline::ObjectiveValue J = pipeline::evaluate_method(models, m, Z.col(i), set, ws);
+      const double us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
+      benchmark::DoNotOptimize(J.value);
+      if (!J.ok()) {
+        ++failed;
+        continue;
+      }
+      n_tot += J.n_tot;
+      int F = 0;
+      for (const auto& r : ws.results) {
+        F += r.num_frames();
+        for (int f = 0; f < r.num_frames(); ++f) {
+          const int it = r.iterations[std::size_t(f)];
+          ++bins[std::size_t(it <= 1 ? 0 : it <= 3 ? 1 : it <= 7 ? 2 : it <= 15 ? 3 : it <= 31 ? 4 : 5)];
+          ++statuses[std::size_t(r.status[std::size_t(f)])];
+        }
+      }
+      frames += F;
+      us_per_frame[std::size_t(i)] = us / F;
+    }
+  }
+  std::vector<double> sorted = us_per_frame;
+  std::sort(sorted.begin(), sorted.end());
+  double mean = 0;
+  for (double v : sorted) mean += v / samples;
+  state.counters["us_per_frame"] = sorted[sorted.size() / 2];
+  state.counters["us_per_frame_mean"] = mean;
+  state.counters["us_per_frame_max"] = sorted.back();
+  const char* bin_names[] = {"it_1", "it_2_3", "it_4_7", "it_8_15", "it_16_31", "it_32_up"};
+  for (std::size_t b = 0; b < bins.size(); ++b) state.counters[bin_names[b]] = bins[b] / frames;
+  const char* status_names[] = {"converged", "max_iterations", "stalled_at_limits", "unreachable"};
+  for (std::size_t k = 0; k < statuses.size(); ++k) state.counters[status_names[k]] = statuses[k] / frames;
+  state.counters["N_tot"] = n_tot / (samples - failed);
+  state.SetLabel(std::string(pipeline::method_name(m)) + ", " + std::to_string(samples) + " uniform samples, " +
+                 std::to_string(int(failed)) + " failed");
+}
+BENCHMARK(BM_Evaluate_LatentUniform)
+    ->Arg(int(pipeline::Method::screw_isoae))
+    ->Arg(int(pipeline::Method::baseline))
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
 
 }  // namespace
 

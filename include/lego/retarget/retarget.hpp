@@ -86,6 +86,7 @@ struct RetargetResultTpl {
   Matrix3X<Scalar> joi;     // 3 × 6F: the robot's JOI (design::joi_frames order, metrics layout)
   Matrix3X<Scalar> targets;  // 3 × 6F: the IK targets
   std::vector<kinematics::IkStatus> status;  // per frame
+  std::vector<int> iterations;               // IK iterations per frame
   IkSummaryTpl<Scalar> ik;
 
   int num_frames() const { return int(status.size()); }
@@ -95,6 +96,7 @@ struct RetargetResultTpl {
     if (joi.cols() != Eigen::Index(num_joi) * F) joi.resize(3, Eigen::Index(num_joi) * F);
     if (targets.cols() != Eigen::Index(num_joi) * F) targets.resize(3, Eigen::Index(num_joi) * F);
     if (int(status.size()) != F) status.resize(std::size_t(F));
+    if (int(iterations.size()) != F) iterations.resize(std::size_t(F));
   }
 };
 using RetargetResult = RetargetResultTpl<double>;
@@ -132,6 +134,7 @@ void retarget(const kinematics::ModelTpl<S>& model, RetargetWorkspaceTpl<S>& ws,
       result.targets.col(c) = ws.targets[std::size_t(k)].position;
     }
     result.status[std::size_t(f)] = r.status;
+    result.iterations[std::size_t(f)] = r.iterations;
     ++result.ik.status[std::size_t(r.status)];
     result.ik.iterations += r.iterations;
     result.ik.max_error = std::max(result.ik.max_error, r.max_error);
@@ -162,6 +165,7 @@ RetargetResultTpl<S> concatenate(const std::vector<RetargetResultTpl<S>>& parts)
     r.joi.middleCols(J * f0, J * n) = p.joi;
     r.targets.middleCols(J * f0, J * n) = p.targets;
     std::copy(p.status.begin(), p.status.end(), r.status.begin() + f0);
+    std::copy(p.iterations.begin(), p.iterations.end(), r.iterations.begin() + f0);
     for (std::size_t k = 0; k < r.ik.status.size(); ++k) r.ik.status[k] += p.ik.status[k];
     r.ik.iterations += p.ik.iterations;
     r.ik.max_error = std::max(r.ik.max_error, p.ik.max_error);

@@ -7,6 +7,7 @@ cmake_minimum_required(VERSION 3.16)  # policies of a script run with -P
 # on 2 cores) and requires every file of docs/latent/ to equal it: the committed report is current
 # for the committed data and code.
 # cmake -DEXE=<latent_report> -DSOURCE_DIR=<repo> -DWORK_DIR=<tmp> [-DFULL=ON] -P check_latent_report.cmake
+include(${CMAKE_CURRENT_LIST_DIR}/compare_tree.cmake)
 file(REMOVE_RECURSE "${WORK_DIR}")
 file(MAKE_DIRECTORY "${WORK_DIR}")
 
@@ -80,21 +81,7 @@ if(FULL)
   if(NOT rc EQUAL 0)
     message(FATAL_ERROR "latent_report failed (exit ${rc}):\n${err}")
   endif()
-  file(GLOB_RECURSE generated RELATIVE "${WORK_DIR}/full" "${WORK_DIR}/full/*")
-  file(GLOB_RECURSE committed_files RELATIVE "${SOURCE_DIR}/docs/latent" "${SOURCE_DIR}/docs/latent/*")
-  set(stale "")
-  foreach(f ${generated})
-    execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files "${WORK_DIR}/full/${f}" "${SOURCE_DIR}/docs/latent/${f}"
-                    RESULT_VARIABLE differs)
-    if(NOT differs EQUAL 0)
-      list(APPEND stale ${f})
-    endif()
-  endforeach()
-  foreach(f ${committed_files})
-    if(NOT f IN_LIST generated)
-      list(APPEND stale "${f} (no longer generated)")
-    endif()
-  endforeach()
+  compare_tree("${WORK_DIR}/full" "${SOURCE_DIR}/docs/latent" "*.*")  # models/ is not committed
   if(stale)
     message(FATAL_ERROR "docs/latent is stale: ${stale}\nregenerate it with <build>/examples/latent_report (no --out), "
                         "then review the diff")

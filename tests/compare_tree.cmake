@@ -1,0 +1,27 @@
+# compare_tree(GENERATED COMMITTED PATTERN...): sets `stale` in the caller to the files (relative
+# paths matching any PATTERN, a file(GLOB) expression relative to each tree) that differ between the two trees, are missing from
+# COMMITTED, or exist only in COMMITTED ("... (no longer generated)"). For the checks that committed
+# outputs are what the programs write (check_dataset.cmake, check_latent_report.cmake).
+function(compare_tree generated committed)
+  set(new "")
+  set(old "")
+  foreach(pattern ${ARGN})
+    file(GLOB n RELATIVE "${generated}" "${generated}/${pattern}")
+    file(GLOB o RELATIVE "${committed}" "${committed}/${pattern}")
+    list(APPEND new ${n})
+    list(APPEND old ${o})
+  endforeach()
+  set(result "")
+  foreach(f ${new})
+    execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files "${generated}/${f}" "${committed}/${f}" RESULT_VARIABLE differs)
+    if(NOT differs EQUAL 0)
+      list(APPEND result ${f})
+    endif()
+  endforeach()
+  foreach(f ${old})
+    if(NOT f IN_LIST new)
+      list(APPEND result "${f} (no longer generated)")
+    endif()
+  endforeach()
+  set(stale "${result}" PARENT_SCOPE)
+endfunction()

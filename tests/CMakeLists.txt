@@ -40,6 +40,8 @@ lego_add_test(test_plot)
 # opt/: VOO on standard functions against random search; minimize() evaluates batches on std::threads.
 find_package(Threads REQUIRED)
 lego_add_test(test_voo LIBS Threads::Threads)
+# opt/cmaes.hpp: CMA-ES against its textbook behaviour on standard functions and against uniform search.
+lego_add_test(test_cmaes LIBS Threads::Threads)
 lego_add_test(test_bvh)
 # retarget/ + pipeline/objective: own-motion recovery, the CMU motions' human side, objective threads.
 lego_add_test(test_retarget LIBS Threads::Threads)

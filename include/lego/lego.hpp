@@ -28,6 +28,8 @@
 
 #include "lego/opt/batch_evaluate.hpp"
 #include "lego/opt/box.hpp"
+#include "lego/opt/cmaes.hpp"
+#include "lego/opt/search.hpp"
 #include "lego/opt/voo.hpp"
 
 #include "lego/metrics/mpjpe.hpp"

@@ -33,6 +33,7 @@
 #include "lego/core/types.hpp"
 #include "lego/opt/batch_evaluate.hpp"
 #include "lego/opt/box.hpp"
+#include "lego/opt/search.hpp"
 
 namespace lego::opt {
 
@@ -79,20 +80,9 @@ struct VooOptions {
 
 // Everything a VOO run evaluated, in evaluation (ask) order.
 template <class Scalar>
-struct VooResultTpl {
-  MatrixX<Scalar> points;            // d × n: column i is the i-th evaluated point
-  VectorX<Scalar> values;            // n: f at each point; +∞ where the evaluation failed
-  VectorX<Scalar> best_so_far;       // n: min(values(0..i))
+struct VooResultTpl : SearchResultTpl<Scalar> {
   std::vector<VooSampleKind> kinds;  // n
   std::vector<int> inner_tries;      // n: tries a local sample used (0 for initial/global)
-  Eigen::Index best_index = -1;      // earliest minimiser; -1 when no evaluation succeeded
-  Scalar best_value = std::numeric_limits<Scalar>::infinity();
-  VectorX<Scalar> best_point;        // empty when best_index < 0
-  Eigen::Index failures = 0;         // evaluations that threw or returned NaN/±∞ (stored as +∞)
-  std::string first_failure;         // why the lowest-index failure failed (empty if none)
-
-  Eigen::Index size() const { return values.size(); }
-  bool has_best() const { return best_index >= 0; }
 };
 
 using VooResult = VooResultTpl<double>;
@@ -300,22 +290,12 @@ VooResultTpl<Scalar> minimize(F&& f, const BoxTpl<Scalar>& box, const VooOptions
   VooTpl<Scalar> voo(box, options);
   const Eigen::Index budget = Eigen::Index(options.n_init) + options.iterations;
   VectorX<Scalar> values(std::max(options.n_init, options.batch_size));
-  Eigen::Index first_failure_index = -1;
   std::string first_failure;
   while (voo.num_evaluated() < budget) {
     const Eigen::Index k = std::min(voo.default_batch(), budget - voo.num_evaluated());
     const Eigen::Index offset = voo.num_evaluated();
     const Eigen::Ref<const MatrixX<Scalar>> X = voo.ask(rng, k);
-    const BatchReport report = evaluate_batch<Scalar>(f, X, options.threads, values.head(k));
-    for (Eigen::Index i = 0; i < k && first_failure_index < 0; ++i) {
-      if (report.first_throw_index == i) {
-        first_failure_index = offset + i;
-        first_failure = "evaluation " + std::to_string(offset + i) + " threw: " + report.first_throw_message;
-      } else if (!std::isfinite(values(i))) {
-        first_failure_index = offset + i;
-        first_failure = "evaluation " + std::to_string(offset + i) + " returned a non-finite value";
-      }
-    }
+    detail::evaluate_recording<Scalar>(f, X, options.threads, offset, values.head(k), first_failure);
     voo.tell(values.head(k));
   }
   VooResultTpl<Scalar> result = voo.result();

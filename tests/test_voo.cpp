@@ -481,3 +481,25 @@ BOOST_AUTO_TEST_CASE(steady_state_ask_tell_does_not_allocate) {
     }
   }
 }
+
+// opt::data_box: the points' range widened by the margin, clipped to the outer box.
+BOOST_AUTO_TEST_CASE(data_box_around_points) {
+  Eigen::MatrixXd P(2, 3);
+  P << -1, 0, 3,  //
+      2, 2, 2;    // no extent in y: widened by margin × the widest extent (4)
+  const lego::opt::Box outer = lego::opt::Box::cube(2, -15, 15);
+  const lego::opt::Box b = lego::opt::data_box(P, 0.25, outer);
+  BOOST_TEST(b.lower()(0) == -2.0);
+  BOOST_TEST(b.upper()(0) == 4.0);
+  BOOST_TEST(b.lower()(1) == 1.0);
+  BOOST_TEST(b.upper()(1) == 3.0);
+  for (Eigen::Index i = 0; i < P.cols(); ++i) BOOST_TEST(b.contains(P.col(i)));
+  // Clipped to the outer box; a region that misses it, bad margins and shapes throw.
+  const lego::opt::Box clipped = lego::opt::data_box(P, 10.0, outer);
+  BOOST_TEST((clipped.lower().array() == -15).all());
+  BOOST_TEST(clipped.upper()(0) == 15.0);
+  BOOST_CHECK_THROW(lego::opt::data_box(Eigen::MatrixXd(Eigen::MatrixXd::Constant(2, 1, 20.0)), 0.1, outer), lego::InvalidArgument);
+  BOOST_CHECK_THROW(lego::opt::data_box(P, -0.1, outer), lego::InvalidArgument);
+  BOOST_CHECK_THROW(lego::opt::data_box(Eigen::MatrixXd(3, 2), 0.1, outer), lego::InvalidArgument);
+  BOOST_CHECK_THROW(lego::opt::data_box(Eigen::MatrixXd(2, 0), 0.1, outer), lego::InvalidArgument);
+}

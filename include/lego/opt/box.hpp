@@ -1,6 +1,7 @@
 #pragma once
 // An axis-aligned search box [lower, upper] ⊂ R^d and the samplers every box optimiser shares.
 #include <algorithm>
+#include <cmath>
 #include <utility>
 
 #include <Eigen/Core>
@@ -71,6 +72,25 @@ void sample_truncated_gaussian(const BoxTpl<Scalar>& box, Rng& rng, const Eigen:
     for (int k = 0; k < max_redraws && (v < lo || v > hi); ++k) v = centre(i) + sigma * Scalar(rng.normal());
     x(i) = std::clamp(v, lo, hi);
   }
+}
+
+// The search region of the data: the per-coordinate range of the columns of `points` (d × N, N ≥ 1),
+// widened on each side by `margin` × its extent (a coordinate with no extent by `margin` × the largest
+// extent), then clipped to `within` (e.g. the paper's box). Throws InvalidArgument for no points, a
+// negative or non-finite margin, points of another dimension, or a region that misses `within`.
+template <class Scalar, class Derived>
+BoxTpl<Scalar> data_box(const Eigen::MatrixBase<Derived>& points, Scalar margin, const BoxTpl<Scalar>& within) {
+  require(points.cols() >= 1 && points.rows() == within.dim(), "data_box: expected d x N points, N >= 1, d the box's dimension");
+  require(margin >= 0 && std::isfinite(double(margin)), "data_box: the margin must be finite and >= 0");
+  require(points.allFinite(), "data_box: the points must be finite");
+  const VectorX<Scalar> lo = points.rowwise().minCoeff(), hi = points.rowwise().maxCoeff();
+  VectorX<Scalar> extent = hi - lo;
+  const Scalar widest = extent.maxCoeff() > Scalar(0) ? extent.maxCoeff() : Scalar(1);
+  for (Eigen::Index i = 0; i < extent.size(); ++i)
+    if (!(extent(i) > Scalar(0))) extent(i) = widest;
+  const VectorX<Scalar> a = (lo - margin * extent).cwiseMax(within.lower()), b = (hi + margin * extent).cwiseMin(within.upper());
+  require((a.array() < b.array()).all(), "data_box: the points' region does not overlap the box it is clipped to");
+  return BoxTpl<Scalar>(a, b);
 }
 
 }  // namespace lego::opt

@@ -26,7 +26,6 @@
 #include <deque>
 #include <filesystem>
 #include <functional>
-#include <initializer_list>
 #include <iostream>
 #include <string>
 #include <system_error>
@@ -206,8 +205,6 @@ class Parser {
     return text;
   }
 
-  const std::string& program() const { return program_; }
-
   // `text` as a decimal integer in [lo, hi], or fail() naming `what`.
   long long parse_int(const std::string& what, const std::string& text, long long lo, long long hi) const {
     long long v = 0;
@@ -313,26 +310,6 @@ class Parser {
   std::deque<Option> options_;
 };
 
-// Writes `text` to `path`, creating its parent directories. Throws lego::Error naming the path and
-// the reason: a parent that is a file, a path that is a directory, or the system's errno message.
-inline void write_file(const std::filesystem::path& path, const std::string& text) {
-  namespace fs = std::filesystem;
-  if (path.has_parent_path()) {
-    std::error_code ec;
-    fs::create_directories(path.parent_path(), ec);
-    if (ec || !fs::is_directory(path.parent_path()))
-      throw lego::Error(path.parent_path().string() + ": cannot create the directory: " +
-                        (ec ? ec.message() : "a file of that name exists"));
-  }
-  if (fs::is_directory(path)) throw lego::Error(path.string() + ": cannot write: it is a directory");
-  std::FILE* f = std::fopen(path.string().c_str(), "wb");
-  if (!f) throw lego::Error(path.string() + ": cannot write: " + std::strerror(errno));
-  const bool wrote = std::fwrite(text.data(), 1, text.size(), f) == text.size();
-  const int write_errno = errno;
-  if (std::fclose(f) != 0 || !wrote)
-    throw lego::Error(path.string() + ": cannot write: " + std::strerror(wrote ? errno : write_errno));
-}
-
 // Creates the output directory `dir` with its parents; throws lego::Error when a file has that name
 // (a directory never silently replaces a file) or it cannot be created.
 inline void make_output_directory(const std::filesystem::path& dir) {
@@ -340,6 +317,19 @@ inline void make_output_directory(const std::filesystem::path& dir) {
   std::filesystem::create_directories(dir, ec);
   if (ec || !std::filesystem::is_directory(dir))
     throw lego::Error(dir.string() + ": cannot create the directory: " + (ec ? ec.message() : "a file of that name exists"));
+}
+
+// Writes `text` to `path`, creating its parent directories. Throws lego::Error naming the path and
+// the reason: a parent that is a file, a path that is a directory, or the system's errno message.
+inline void write_file(const std::filesystem::path& path, const std::string& text) {
+  if (path.has_parent_path()) make_output_directory(path.parent_path());
+  if (std::filesystem::is_directory(path)) throw lego::Error(path.string() + ": cannot write: it is a directory");
+  std::FILE* f = std::fopen(path.string().c_str(), "wb");
+  if (!f) throw lego::Error(path.string() + ": cannot write: " + std::strerror(errno));
+  const bool wrote = std::fwrite(text.data(), 1, text.size(), f) == text.size();
+  const int write_errno = errno;
+  if (std::fclose(f) != 0 || !wrote)
+    throw lego::Error(path.string() + ": cannot write: " + std::strerror(wrote ? errno : write_errno));
 }
 
 }  // namespace lego_examples::cli

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "cli.hpp"
+#include "lego/core/number.hpp"
 #include "lego/design/auto_curate.hpp"
 #include "lego/io/load_robot.hpp"
 
@@ -60,15 +61,10 @@ int main(int argc, char** argv) {
   p.value("--id", id, "ID", "the robot's id in the written curation").defaults("the folder of FILE");
   p.value("--rotation", rotation, "\"R P Y\"", "roll, pitch, yaw (rad) from the file's world to x forward, z up").defaults("0 0 0");
   p.parse(argc, argv);
-  if (!rotation.empty()) {
-    std::size_t at = 0;
-    for (int k = 0; k < 3; ++k) {
-      const std::size_t b = rotation.find_first_not_of(' ', at), e = rotation.find(' ', b);
-      if (b == std::string::npos) p.fail("--rotation expects three numbers \"R P Y\", got '" + rotation + "'");
-      rpy(k) = p.parse_double("--rotation", rotation.substr(b, e == std::string::npos ? e : e - b), -10, 10);
-      at = e == std::string::npos ? rotation.size() : e;
-    }
-    if (rotation.find_first_not_of(' ', at) != std::string::npos) p.fail("--rotation expects three numbers, got '" + rotation + "'");
+  try {
+    if (!rotation.empty()) lego::to_finite_doubles(rotation, rpy.data(), 3, {}, "--rotation \"R P Y\"");
+  } catch (const lego::ParseError& e) {
+    p.fail(e.message());
   }
   try {
     const lego::io::Robot robot = lego::io::load_robot(file);

@@ -75,8 +75,6 @@ class Progress {
   // A permanent line that --quiet does not silence (a failure the user must see).
   void warn(const std::string& text) { line(text); }
 
-  double elapsed() const { return seconds(start_); }
-
   // "about 1 min 05 s left", or "estimating time left" while under 2 % is done.
   std::string left() const {
     double total = 0;

@@ -210,7 +210,7 @@ BOOST_AUTO_TEST_CASE(time_left_follows_the_plan) {
   p.end();
   p.begin("b");
   p.update(0.0, "");
-  // A quarter of the plan is done: the time left is three times the elapsed time.
+  // A quarter of the plan is done: past the 2 % threshold, so an estimate (3 × the elapsed time).
   const std::string left = p.left();
   BOOST_TEST(left.rfind("about ", 0) == 0, left);
   BOOST_TEST(Progress::duration(42) == "42 s");

@@ -12,10 +12,10 @@
 //  3. Limbs: the tips of the candidate-joint tree with at least 3 joints on their chain, the head
 //     (a tip named head/neck) aside. None: no_arms; limbs on one side of the base only, or one
 //     chain: one_arm. The left (right) arm is the limb whose joints lie, on average, at y > 0 (< 0)
-//     in the canonical frame, the longest chain if several; its hand body is a body rigidly attached after the tip named
-//     hand/palm/gripper/ee/tool/tcp/wrist, else the tip's body.
+//     in the canonical frame, the longest chain if several; its hand body is a body rigidly attached
+//     after the tip named hand/palm/gripper/ee/tool/tcp/wrist, else the tip's body.
 //  4. Torso: the joints both hands' chains share; neck: the chain to the head (a tip named head/neck,
-//     else the highest remaining tip) minus the torso.
+//     else the highest remaining tip above both shoulders) minus the torso.
 //  5. Each arm's remaining chain is split by joint names (clavicle/scapula/collar, shoulder, upper arm,
 //     elbow, forearm/prosup, wrist) refined by geometry at the reference: the elbow is the elbow-named
 //     (else any) joint whose axis is perpendicular to both the upper arm and the forearm (else the
@@ -101,6 +101,9 @@ inline NameClass name_class(const std::string& name) {
   if (contains_any(s, {"wrist"}) || ends_with_any(s, {"_w0", "_w1", "_w2"})) return NameClass::wrist;
   return NameClass::none;
 }
+
+// Names that mark a head or neck joint.
+inline bool head_joint_name(const std::string& name) { return contains_any(lower(name), {"head", "neck"}); }
 
 inline bool hand_like_body(const std::string& name) {
   const std::string s = lower(name);
@@ -315,11 +318,6 @@ Curation propose_curation(const io::RobotTpl<S>& robot, const std::string& id, c
   auto z_of = [&](const io::BodyTpl<S>& b) { return S((R * b.pose.p).z()); };
   S zmin = ScalarTraits<S>::infinity(), zmax = -zmin;
   for (const auto& b : robot.bodies) zmin = std::min(zmin, z_of(b)), zmax = std::max(zmax, z_of(b));
-  auto descends = [&](int j, int from) {  // joint j is `from` or below it
-    for (; j >= 0; j = m.joint(j).parent)
-      if (j == from) return true;
-    return false;
-  };
   std::vector<int> tips_through(n, 0);  // how many tips' chains pass through each joint
   for (int t : tips)
     for (int j : chain_of(t)) ++tips_through[j];
@@ -328,7 +326,7 @@ Curation propose_curation(const io::RobotTpl<S>& robot, const std::string& id, c
   for (int t : tips) {
     S low = ScalarTraits<S>::infinity();
     for (const auto& b : robot.bodies)
-      if (b.carrier >= 0 && descends(b.carrier, t)) low = std::min(low, z_of(b));
+      if (b.carrier >= 0 && m.supports(t, b.carrier)) low = std::min(low, z_of(b));
     S root_z = base_p.z();  // where the chain leaves the others (a hip, a shoulder)
     for (int j : chain_of(t))
       if (tips_through[j] == 1) {
@@ -346,7 +344,7 @@ Curation propose_curation(const io::RobotTpl<S>& robot, const std::string& id, c
   // Limbs: tips with at least 3 joints on their chain, the head aside.
   auto head_named = [&](int t) {
     for (int j : chain_of(t))
-      if (detail::contains_any(detail::lower(m.joint(j).name), {"head", "neck"})) return true;
+      if (detail::head_joint_name(m.joint(j).name)) return true;
     return false;
   };
   std::vector<int> limbs;
@@ -400,7 +398,7 @@ Curation propose_curation(const io::RobotTpl<S>& robot, const std::string& id, c
     throw CurationRefused(RefusalReason::too_many, who + "the torso (the joints both arms share) has " + std::to_string(torso.size()) +
                                                        " joints, more than its 6 slots");
   for (int j : torso) {
-    if (detail::contains_any(detail::lower(m.joint(j).name), {"neck", "head"}))
+    if (detail::head_joint_name(m.joint(j).name))
       throw CurationRefused(RefusalReason::other, who + "both arms hang from the neck joint '" + m.joint(j).name +
                                                       "': the taxonomy puts the neck after the torso, off the arms");
     c.torso.push_back(m.joint(j).name);
@@ -429,9 +427,7 @@ Curation propose_curation(const io::RobotTpl<S>& robot, const std::string& id, c
     if (t == tip[0] || t == tip[1]) continue;
     const std::vector<int> ch = chain_of(t);
     if (ch.size() < common || !std::equal(torso.begin(), torso.end(), ch.begin() + (common - torso.size()))) continue;
-    bool named = false;
-    for (int j : ch)
-      if (detail::contains_any(detail::lower(m.joint(j).name), {"head", "neck"})) named = true;
+    const bool named = head_named(t);
     // An unnamed head must sit above both shoulders (a wheel's steering chain is not a neck).
     const S shoulders = std::min(S((R * m.joint(arm_root[0]).anchor).z()), S((R * m.joint(arm_root[1]).anchor).z()));
     if (!named && !(S((R * m.joint(t).anchor).z()) > shoulders)) continue;

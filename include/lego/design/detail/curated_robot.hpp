@@ -122,14 +122,9 @@ CuratedRobotTpl<S> resolve(const Curation& curation, io::RobotTpl<S> robot) {
   // shoulder → upper arm → elbow → forearm → wrist, to its hand; the neck after the torso and off
   // both arms. A wrist proximal to the elbow, or a joint of another branch, is an error.
   const kinematics::ModelTpl<S>& m = robot.model;
-  auto below = [&](int a, int b) {  // joint b is joint a or below it
-    for (; b >= 0; b = m.joint(b).parent)
-      if (a == b) return true;
-    return false;
-  };
   auto chain = [&](const std::vector<int>& js, int after, const std::string& what) {
     for (int j : js) {
-      if ((after >= 0 && !below(after, j)) || after == j)
+      if ((after >= 0 && !m.supports(after, j)) || after == j)
         throw InvalidArgument(who + what + ": joint '" + m.joint(j).name + "' does not follow '" + m.joint(after).name +
                               "' along one chain from the base (the taxonomy's order: torso, then girdle, shoulder, upper arm, "
                               "elbow, forearm, wrist)");
@@ -150,7 +145,7 @@ CuratedRobotTpl<S> resolve(const Curation& curation, io::RobotTpl<S> robot) {
       last = chain(slots_of(Group(g), s), last, std::string(side_prefix(s)) + std::string(group_name(Group(g))));
     if (last >= 0 && last != torso_end) {
       const int carrier = robot.bodies[r.hand_body[int(s)]].carrier;
-      if (!(carrier >= 0 && below(last, carrier)))
+      if (!(carrier >= 0 && m.supports(last, carrier)))
         throw InvalidArgument(who + std::string(side_prefix(s)) + "hand '" + curation.arms[int(s)].hand +
                               "' is not carried by the arm's last joint '" + m.joint(last).name + "'");
     }
@@ -160,7 +155,7 @@ CuratedRobotTpl<S> resolve(const Curation& curation, io::RobotTpl<S> robot) {
   for (int j : neck)
     for (Side s : {Side::left, Side::right})
       for (int a : slots_of(Group::elbow, s))
-        if (below(j, a))
+        if (m.supports(j, a))
           throw InvalidArgument(who + "neck joint '" + m.joint(j).name + "' carries the " + std::string(side_prefix(s)) + "arm");
   r.apose = robot.model.reference_configuration();
   for (const auto& [name, q] : curation.pose) r.apose[joint_index(name)] = S(q);

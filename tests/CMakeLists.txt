@@ -25,14 +25,18 @@ lego_add_test(test_ik)
 # nn/: finite differences; and PyTorch (tests/torch_reference.py), skipped when configuring found no
 # python3 that imports torch (LEGO_TORCH_PYTHON, top-level CMakeLists.txt).
 lego_add_test(test_nn)
-lego_add_test(test_nn_torch)
-target_compile_definitions(test_nn_torch PRIVATE LEGO_TORCH_PYTHON="${LEGO_TORCH_PYTHON}")
+if(LEGO_BUILD_PEER_TESTS)
+  lego_add_test(test_nn_torch)
+  target_compile_definitions(test_nn_torch PRIVATE LEGO_TORCH_PYTHON="${LEGO_TORCH_PYTHON}")
+endif()
 
 
 # metrics/: known cases, and numpy/scipy references (skipped without scipy).
 lego_find_python(LEGO_SCIPY_PYTHON numpy scipy.spatial scipy.linalg)
 lego_add_test(test_metrics)
-lego_add_test(test_metrics_scipy ARGS -- ${LEGO_SCIPY_PYTHON})
+if(LEGO_BUILD_PEER_TESTS)
+  lego_add_test(test_metrics_scipy ARGS -- ${LEGO_SCIPY_PYTHON})
+endif()
 # stats/, geometry/, plot/: numpy / scipy values, an independent convex hull, matplotlib's colours.
 lego_add_test(test_stats)
 lego_add_test(test_geometry)

@@ -26,11 +26,13 @@ struct PaddedMotion {
 // Scratch of the damped-least-squares IK (ik.hpp).
 template <class S>
 struct IkScratch {
-  explicit IkScratch(int n) : H(n, n), A(n, n), g(n), rhs(n), dq(n), q(n), q_trial(n), J(3, n), clamped(std::size_t(n)) {}
+  explicit IkScratch(int n)
+      : H(n, n), A(n, n), g(n), rhs(n), dq(n), q(n), q_trial(n), J(3, n), clamped(std::size_t(n)), free(std::size_t(n)) {}
   MatrixX<S> H, A;
   VectorX<S> g, rhs, dq, q, q_trial;
   Matrix3X<S> J;
   std::vector<signed char> clamped;  // per joint: 0 free, +1 pinned at upper, -1 at lower
+  std::vector<int> free;             // the free joints of an active-set pass
 };
 
 // The buffers the algorithms work in. Internal: their layout and meaning may change at any time;

@@ -151,43 +151,44 @@ void ik_normal_equations(const ModelTpl<S>& model, DataTpl<S>& data, const IkTar
   }
 }
 
-// Cholesky factorisation A = L Lᵀ in place (L in the lower triangle), for the small dense systems of
-// one IK step: plain loops beat a general blocked factorisation at these sizes. False unless A is
-// numerically positive definite.
+// Cholesky factorisation A = L Lᵀ in place of the n × n column-major A at `a` (L in the lower
+// triangle), for the small dense systems of one IK step: plain loops beat a general blocked
+// factorisation at these sizes. False unless A is numerically positive definite.
 template <class S>
-bool cholesky_in_place(MatrixX<S>& A) {
+bool cholesky_in_place(S* a, int n) {
   // Right-looking: each step updates the trailing columns with contiguous axpys (vectorisable).
-  const Eigen::Index n = A.rows();
-  for (Eigen::Index k = 0; k < n; ++k) {
-    const S d = A(k, k);
+  for (int k = 0; k < n; ++k) {
+    S* const column_k = a + std::ptrdiff_t(k) * n;
+    const S d = column_k[k];
     if (!(d > S(0))) return false;
     using std::sqrt;
     const S root = sqrt(d), inverse = S(1) / root;
-    A(k, k) = root;
-    S* const column_k = &A(0, k);
-    for (Eigen::Index i = k + 1; i < n; ++i) column_k[i] *= inverse;
-    for (Eigen::Index j = k + 1; j < n; ++j) {
+    column_k[k] = root;
+    for (int i = k + 1; i < n; ++i) column_k[i] *= inverse;
+    for (int j = k + 1; j < n; ++j) {
       const S a_jk = column_k[j];
-      S* const column_j = &A(0, j);
-      for (Eigen::Index i = j; i < n; ++i) column_j[i] -= a_jk * column_k[i];
+      S* const column_j = a + std::ptrdiff_t(j) * n;
+      for (int i = j; i < n; ++i) column_j[i] -= a_jk * column_k[i];
     }
   }
   return true;
 }
 
-// Solves L Lᵀ x = b in place for the factor of cholesky_in_place.
+// Solves L Lᵀ x = b in place for the factor of cholesky_in_place, both sweeps down L's contiguous
+// columns (the forward one as axpys: the same operations, in the same order, as the row-wise sums).
 template <class S>
-void cholesky_solve_in_place(const MatrixX<S>& L, VectorX<S>& b) {
-  const Eigen::Index n = L.rows();
-  for (Eigen::Index i = 0; i < n; ++i) {
-    S v = b[i];
-    for (Eigen::Index k = 0; k < i; ++k) v -= L(i, k) * b[k];
-    b[i] = v / L(i, i);
+void cholesky_solve_in_place(const S* L, int n, S* b) {
+  for (int k = 0; k < n; ++k) {
+    const S* const column_k = L + std::ptrdiff_t(k) * n;
+    const S x = b[k] / column_k[k];
+    b[k] = x;
+    for (int i = k + 1; i < n; ++i) b[i] -= column_k[i] * x;
   }
-  for (Eigen::Index i = n - 1; i >= 0; --i) {
+  for (int i = n - 1; i >= 0; --i) {
+    const S* const column_i = L + std::ptrdiff_t(i) * n;
     S v = b[i];
-    for (Eigen::Index k = i + 1; k < n; ++k) v -= L(k, i) * b[k];
-    b[i] = v / L(i, i);
+    for (int k = i + 1; k < n; ++k) v -= column_i[k] * b[k];
+    b[i] = v / column_i[i];
   }
 }
 
@@ -198,6 +199,11 @@ void cholesky_solve_in_place(const MatrixX<S>& L, VectorX<S>& b) {
 // whose multiplier has the wrong sign the most (moving it back inside would lower the quadratic) is
 // released and the loop goes on. Passes are bounded (2n + 2), so it cannot cycle for ever; the step is
 // always feasible. Returns false if a solve failed.
+//
+// Each pass solves for the free joints only, gathered into a dense k × k system: pinned joints move
+// to the right-hand side, and joints that move no target (H_jj = 0, so their row of H and g_j are 0)
+// take no step. The gathered factorisation performs exactly the operations the full n × n one does
+// on the free entries, so the step is the same to the last bit, at a fraction of the cost near limits.
 template <class S>
 bool ik_constrained_step(const ModelTpl<S>& model, IkScratch<S>& w, S lambda2) {
   const int n = model.num_joints();
@@ -207,29 +213,38 @@ bool ik_constrained_step(const ModelTpl<S>& model, IkScratch<S>& w, S lambda2) {
     const bool pushed_up = J.limited && w.q[j] >= J.upper - slack && w.g[j] > S(0);
     const bool pushed_down = J.limited && w.q[j] <= J.lower + slack && w.g[j] < S(0);
     w.clamped[j] = pushed_up ? 1 : pushed_down ? -1 : 0;  // +1 pinned at upper, -1 at lower
-    if (w.clamped[j]) w.dq[j] = (pushed_up ? J.upper : J.lower) - w.q[j];
+    w.dq[j] = w.clamped[j] ? (pushed_up ? J.upper : J.lower) - w.q[j] : S(0);
   }
+  S* const A = w.A.data();  // the gathered system, k × k with leading dimension k
+  S* const rhs = w.rhs.data();
+  int* const free = w.free.data();
   for (int pass = 0; pass < 2 * n + 2; ++pass) {
-    w.A = w.H;
-    w.A.diagonal().array() += lambda2;
-    w.rhs = w.g;
+    int k = 0;
+    for (int j = 0; j < n; ++j)
+      if (!w.clamped[j] && w.H(j, j) != S(0)) free[k++] = j;
+    for (int b = 0; b < k; ++b) {
+      const S* const column = &w.H(0, free[b]);
+      S* const out = A + std::ptrdiff_t(b) * k;
+      for (int a = 0; a < k; ++a) out[a] = column[free[a]];
+      out[b] += lambda2;
+    }
+    for (int a = 0; a < k; ++a) rhs[a] = w.g[free[a]];
     for (int j = 0; j < n; ++j) {
       if (!w.clamped[j]) continue;
-      // Pinned: dq_j is fixed; move its column to the right-hand side and decouple the row.
-      w.rhs.noalias() -= w.A.col(j) * w.dq[j];
-      w.A.row(j).setZero();
-      w.A.col(j).setZero();
-      w.A(j, j) = S(1);
-      w.rhs[j] = w.dq[j];
+      const S* const column = &w.H(0, j);
+      for (int a = 0; a < k; ++a) rhs[a] -= column[free[a]] * w.dq[j];
     }
-    if (!cholesky_in_place(w.A)) return false;
-    cholesky_solve_in_place(w.A, w.rhs);  // pinned rows solve to their fixed values
-    if (!w.rhs.allFinite()) return false;
-    w.dq = w.rhs;
+    if (!cholesky_in_place(A, k)) return false;
+    cholesky_solve_in_place(A, k, rhs);
+    for (int a = 0; a < k; ++a) {
+      if (!lego::is_finite(rhs[a])) return false;
+      w.dq[free[a]] = rhs[a];
+    }
     bool pinned = false;
-    for (int j = 0; j < n; ++j) {
+    for (int a = 0; a < k; ++a) {
+      const int j = free[a];
       const JointTpl<S>& J = model.joint(j);
-      if (w.clamped[j] || !J.limited) continue;
+      if (!J.limited) continue;
       const S next = w.q[j] + w.dq[j];
       if (next > J.upper || next < J.lower) {
         w.clamped[j] = next > J.upper ? 1 : -1;

@@ -27,9 +27,10 @@ struct PaddedMotion {
 template <class S>
 struct IkScratch {
   explicit IkScratch(int n)
-      : H(n, n), A(n, n), g(n), rhs(n), dq(n), q(n), q_trial(n), J(3, n), clamped(std::size_t(n)), free(std::size_t(n)) {}
+      : H(n, n), A(n, n), g(n), rhs(n), dq(n), q(n), q_trial(n), inverse_diagonal(n), J(3, n), clamped(std::size_t(n)),
+        free(std::size_t(n)) {}
   MatrixX<S> H, A;
-  VectorX<S> g, rhs, dq, q, q_trial;
+  VectorX<S> g, rhs, dq, q, q_trial, inverse_diagonal;
   Matrix3X<S> J;
   std::vector<signed char> clamped;  // per joint: 0 free, +1 pinned at upper, -1 at lower
   std::vector<int> free;             // the free joints of an active-set pass

@@ -40,6 +40,13 @@ struct IkOptionsTpl {
   Scalar max_step = Scalar(10) * ScalarTraits<Scalar>::pi() / Scalar(180);
   // The search stops when a step changes the cost by less than this fraction of the cost.
   Scalar min_relative_improvement = Scalar(1e3) * ScalarTraits<Scalar>::epsilon();
+  // Passes of the active-set solve of one step (each a k × k factorisation, k the free joints); 0:
+  // until the step is the minimiser of the damped quadratic within the limits (at most 2n + 2). A
+  // step cut short is clamped into the limits: still feasible, and only kept if it lowers the cost.
+  int max_active_set_passes = 0;
+  // After a step that does not lower the cost, try it halved up to this many times (one fk() each,
+  // each counted as an iteration) before raising the damping and solving again.
+  int backtracking_halvings = 0;
 };
 
 enum class IkStatus : unsigned char {
@@ -130,10 +137,13 @@ IkCostTpl<S> ik_cost(const ModelTpl<S>& model, const DataTpl<S>& data, const Tar
 
 namespace detail {
 
+// H = Σ wᵢ Jᵢᵀ Jᵢ and g = Σ wᵢ Jᵢᵀ eᵢ at the configuration fk() last evaluated; g alone without
+// `hessian` (the status test after the last step).
 template <class S>
-void ik_normal_equations(const ModelTpl<S>& model, DataTpl<S>& data, const IkTargetTpl<S>* targets, std::size_t count) {
+void ik_normal_equations(const ModelTpl<S>& model, DataTpl<S>& data, const IkTargetTpl<S>* targets, std::size_t count,
+                         bool hessian = true) {
   auto& w = data.scratch.ik;
-  w.H.setZero();
+  if (hessian) w.H.setZero();
   w.g.setZero();
   for (std::size_t i = 0; i < count; ++i) {
     operand_t<S, IkTargetTpl<S>> t = targets[i];
@@ -146,16 +156,18 @@ void ik_normal_equations(const ModelTpl<S>& model, DataTpl<S>& data, const IkTar
     const auto [first, last] = model.path(carrier);
     for (const int* a = first; a != last; ++a) {
       w.g[*a] += t.weight * w.J.col(*a).dot(e);
-      for (const int* b = first; b != last; ++b) w.H(*a, *b) += t.weight * w.J.col(*a).dot(w.J.col(*b));
+      if (hessian)
+        for (const int* b = first; b != last; ++b) w.H(*a, *b) += t.weight * w.J.col(*a).dot(w.J.col(*b));
     }
   }
 }
 
 // Cholesky factorisation A = L Lᵀ in place of the n × n column-major A at `a` (L in the lower
-// triangle), for the small dense systems of one IK step: plain loops beat a general blocked
-// factorisation at these sizes. False unless A is numerically positive definite.
+// triangle, 1 / L_kk into inverse_diagonal[k]), for the small dense systems of one IK step: plain
+// loops beat a general blocked factorisation at these sizes. False unless A is numerically positive
+// definite.
 template <class S>
-bool cholesky_in_place(S* a, int n) {
+bool cholesky_in_place(S* a, int n, S* inverse_diagonal) {
   // Right-looking: each step updates the trailing columns with contiguous axpys (vectorisable).
   for (int k = 0; k < n; ++k) {
     S* const column_k = a + std::ptrdiff_t(k) * n;
@@ -164,6 +176,7 @@ bool cholesky_in_place(S* a, int n) {
     using std::sqrt;
     const S root = sqrt(d), inverse = S(1) / root;
     column_k[k] = root;
+    inverse_diagonal[k] = inverse;
     for (int i = k + 1; i < n; ++i) column_k[i] *= inverse;
     for (int j = k + 1; j < n; ++j) {
       const S a_jk = column_k[j];
@@ -175,12 +188,12 @@ bool cholesky_in_place(S* a, int n) {
 }
 
 // Solves L Lᵀ x = b in place for the factor of cholesky_in_place, both sweeps down L's contiguous
-// columns (the forward one as axpys: the same operations, in the same order, as the row-wise sums).
+// columns, multiplying by the stored reciprocals (no division on the dependency chain).
 template <class S>
-void cholesky_solve_in_place(const S* L, int n, S* b) {
+void cholesky_solve_in_place(const S* L, const S* inverse_diagonal, int n, S* b) {
   for (int k = 0; k < n; ++k) {
     const S* const column_k = L + std::ptrdiff_t(k) * n;
-    const S x = b[k] / column_k[k];
+    const S x = b[k] * inverse_diagonal[k];
     b[k] = x;
     for (int i = k + 1; i < n; ++i) b[i] -= column_k[i] * x;
   }
@@ -188,8 +201,17 @@ void cholesky_solve_in_place(const S* L, int n, S* b) {
     const S* const column_i = L + std::ptrdiff_t(i) * n;
     S v = b[i];
     for (int k = i + 1; k < n; ++k) v -= column_i[k] * b[k];
-    b[i] = v / column_i[i];
+    b[i] = v * inverse_diagonal[i];
   }
+}
+
+// Row j of the symmetric H times v, read down column j (contiguous), summed in index order.
+template <class S>
+S row_dot(const MatrixX<S>& H, int j, const VectorX<S>& v) {
+  const S* const column = &H(0, j);
+  S sum = column[0] * v[0];
+  for (Eigen::Index i = 1; i < v.size(); ++i) sum += column[i] * v[i];
+  return sum;
 }
 
 // The damped step into w.dq for the current w.q, within the joint limits: the box-constrained
@@ -197,16 +219,16 @@ void cholesky_solve_in_place(const S* L, int n, S* b) {
 // Joints sitting at a limit that the gradient pushes against start pinned; every joint whose step
 // would cross a limit is pinned at it and the rest re-solved; once no step crosses, the pinned joint
 // whose multiplier has the wrong sign the most (moving it back inside would lower the quadratic) is
-// released and the loop goes on. Passes are bounded (2n + 2), so it cannot cycle for ever; the step is
-// always feasible. Returns false if a solve failed.
+// released and the loop goes on. Passes are bounded (2n + 2, or max_passes), so it cannot cycle for
+// ever; the step is always feasible. Returns false if a solve failed.
 //
 // Each pass solves for the free joints only, gathered into a dense k × k system: pinned joints move
 // to the right-hand side, and joints that move no target (H_jj = 0, so their row of H and g_j are 0)
-// take no step. The gathered factorisation performs exactly the operations the full n × n one does
-// on the free entries, so the step is the same to the last bit, at a fraction of the cost near limits.
+// take no step.
 template <class S>
-bool ik_constrained_step(const ModelTpl<S>& model, IkScratch<S>& w, S lambda2) {
+bool ik_constrained_step(const ModelTpl<S>& model, IkScratch<S>& w, S lambda2, int max_passes) {
   const int n = model.num_joints();
+  const int passes = max_passes > 0 ? std::min(max_passes, 2 * n + 2) : 2 * n + 2;
   const S slack = ScalarTraits<S>::dummy_precision();
   for (int j = 0; j < n; ++j) {
     const JointTpl<S>& J = model.joint(j);
@@ -218,7 +240,7 @@ bool ik_constrained_step(const ModelTpl<S>& model, IkScratch<S>& w, S lambda2) {
   S* const A = w.A.data();  // the gathered system, k × k with leading dimension k
   S* const rhs = w.rhs.data();
   int* const free = w.free.data();
-  for (int pass = 0; pass < 2 * n + 2; ++pass) {
+  for (int pass = 0; pass < passes; ++pass) {
     int k = 0;
     for (int j = 0; j < n; ++j)
       if (!w.clamped[j] && w.H(j, j) != S(0)) free[k++] = j;
@@ -234,8 +256,8 @@ bool ik_constrained_step(const ModelTpl<S>& model, IkScratch<S>& w, S lambda2) {
       const S* const column = &w.H(0, j);
       for (int a = 0; a < k; ++a) rhs[a] -= column[free[a]] * w.dq[j];
     }
-    if (!cholesky_in_place(A, k)) return false;
-    cholesky_solve_in_place(A, k, rhs);
+    if (!cholesky_in_place(A, k, w.inverse_diagonal.data())) return false;
+    cholesky_solve_in_place(A, w.inverse_diagonal.data(), k, rhs);
     for (int a = 0; a < k; ++a) {
       if (!lego::is_finite(rhs[a])) return false;
       w.dq[free[a]] = rhs[a];
@@ -259,7 +281,7 @@ bool ik_constrained_step(const ModelTpl<S>& model, IkScratch<S>& w, S lambda2) {
     S worst_slope = 0;
     for (int j = 0; j < n; ++j) {
       if (!w.clamped[j]) continue;
-      const S r = (w.H.row(j).dot(w.dq) + lambda2 * w.dq[j] - w.g[j]) * S(w.clamped[j]);
+      const S r = (row_dot(w.H, j, w.dq) + lambda2 * w.dq[j] - w.g[j]) * S(w.clamped[j]);
       if (r > worst_slope) {
         worst_slope = r;
         worst = j;
@@ -268,8 +290,7 @@ bool ik_constrained_step(const ModelTpl<S>& model, IkScratch<S>& w, S lambda2) {
     if (worst < 0) return true;
     w.clamped[worst] = 0;
   }
-  // Pass budget spent: the last step is feasible (every free joint's step was checked above or is
-  // clamped here).
+  // Pass budget spent: clamped, the last step is feasible.
   for (int j = 0; j < n; ++j) {
     const JointTpl<S>& J = model.joint(j);
     if (J.limited) w.dq[j] = std::clamp(S(w.q[j] + w.dq[j]), J.lower, J.upper) - w.q[j];
@@ -319,7 +340,7 @@ IkResultTpl<S> ik(const ModelTpl<S>& model, DataTpl<S>& data, const IkTargetTpl<
   int it = 0;
   for (; it < options.max_iterations && max_error > options.tolerance; ++it) {
     if (need_equations) detail::ik_normal_equations(model, data, targets, count);
-    if (!detail::ik_constrained_step(model, w, lambda2)) {
+    if (!detail::ik_constrained_step(model, w, lambda2, options.max_active_set_passes)) {
       lambda2 = std::min(S(lambda2 * S(10)), options.max_damping);
       need_equations = false;
       continue;
@@ -331,18 +352,29 @@ IkResultTpl<S> ik(const ModelTpl<S>& model, DataTpl<S>& data, const IkTargetTpl<
       result.status = detail::ik_blocked_by_limits(model, w) ? IkStatus::stalled_at_limits : IkStatus::unreachable;
       break;
     }
+    // The step, then (if it does not lower the cost) its halves: each trial is one fk() and one
+    // iteration; halves of a feasible step stay within the limits.
     w.q_trial = w.q + w.dq;
     fk(model, data, w.q_trial);
-    const auto [trial_cost, trial_error] = detail::ik_cost_unchecked(data, targets, count);
-    if (trial_cost < cost) {
-      const bool tiny = cost - trial_cost <= options.min_relative_improvement * cost;
+    IkCostTpl<S> trial = detail::ik_cost_unchecked(data, targets, count);
+    int halvings = 0;
+    for (; !(trial.cost < cost) && halvings < options.backtracking_halvings && it + 1 < options.max_iterations; ++halvings) {
+      ++it;
+      w.dq *= S(0.5);
+      w.q_trial = w.q + w.dq;
+      fk(model, data, w.q_trial);
+      trial = detail::ik_cost_unchecked(data, targets, count);
+    }
+    if (trial.cost < cost) {
+      const bool tiny = cost - trial.cost <= options.min_relative_improvement * cost;
       w.q = w.q_trial;
-      cost = trial_cost;
-      max_error = trial_error;
-      lambda2 = std::max(S(lambda2 / S(3)), options.min_damping);
+      cost = trial.cost;
+      max_error = trial.max_error;
+      // A full step lowers the damping; a halved one means the step was too long: raise it a little.
+      lambda2 = halvings == 0 ? std::max(S(lambda2 / S(3)), options.min_damping) : std::min(S(lambda2 * S(2)), options.max_damping);
       need_equations = true;
       if (tiny && max_error > options.tolerance) {
-        detail::ik_normal_equations(model, data, targets, count);
+        detail::ik_normal_equations(model, data, targets, count, /*hessian=*/false);
         result.status = detail::ik_blocked_by_limits(model, w) ? IkStatus::stalled_at_limits : IkStatus::unreachable;
         ++it;
         break;

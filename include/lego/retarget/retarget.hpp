@@ -37,6 +37,8 @@ struct RetargetOptionsTpl {
     o.max_step = deg2rad(Scalar(10));
     o.tolerance = Scalar(5e-4);
     o.min_relative_improvement = Scalar(1e-3);
+    o.max_active_set_passes = 4;
+    o.backtracking_halvings = 3;
     return o;
   }
 };

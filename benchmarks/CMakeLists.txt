@@ -47,3 +47,6 @@ endif()
 # bench_retarget: the objective (retarget 3 CMU motions + PA-MPJPE) for the humanoid and decoded curated robots, 1 and 2 threads.
 find_package(Threads REQUIRED)
 lego_add_benchmark(bench_retarget LIBS Threads::Threads)
+
+# opt/: what VOO and CMA-ES cost per proposal of their own (ask + tell, the objective excluded).
+lego_add_benchmark(bench_search)

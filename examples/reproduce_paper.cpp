@@ -39,17 +39,19 @@ struct Options {
   std::string out = "results", export_motions, shared = LEGO_SHARED_DATA_DIR, source = LEGO_SOURCE_DIR;
   double iso_weight = 1e-7;
   opt::VooAcceptance acceptance = opt::VooAcceptance::paper_radius;
+  SearchSpec search;
+  std::uint64_t master_seed = paper_master_seed;
   std::vector<Method> methods{std::begin(all_methods), std::end(all_methods)};
 };
 
 Options parse(int argc, char** argv) {
   Options o;
-  std::string methods, acceptance = "paper";
+  std::string methods, acceptance = "paper", search = "voo", region = "paper";
   for (Method m : all_methods) methods += (methods.empty() ? "" : ",") + std::string(method_name(m));
   lego_examples::cli::Parser p("reproduce_paper",
                                "The main job: trains the latent models on the embedded dataset, runs the paper's experiments\n"
-                               "(Table I, Fig. 3, Fig. 4) and writes table1.md/.csv, convergence_dance.svg, latent_map.svg,\n"
-                               "best_<motion>.xml/.html and report.md into --out (docs/reproduction.md).");
+                               "(Table I, Fig. 3, Fig. 4) and writes table1.md/.csv, runs.csv, convergence_dance.svg,\n"
+                               "latent_map.svg, best_<motion>.xml/.html and report.md into --out (docs/reproduction.md).");
   p.out(o.out, "where the results go");
   p.threads(o.threads);
   p.flag("--quick", o.quick, "a smoke run: 1 run per cell, 40 oracle samples, 200 epochs");
@@ -59,6 +61,9 @@ Options parse(int argc, char** argv) {
   p.value("--epochs", o.epochs, "N", "training epochs per autoencoder (--quick: 200)", 0, 1000000);
   p.value("--iso-weight", o.iso_weight, "W", "weight of the isometric loss", 0, std::numeric_limits<double>::infinity());
   p.choice("--acceptance", acceptance, {"paper", "exact"}, "VOO's acceptance rule: the paper's radius rule or exact Voronoi cells");
+  p.choice("--search", search, {"voo", "cmaes"}, "how every method but lego_plus searches (docs/search.md)");
+  p.choice("--region", region, {"paper", "codes"}, "where they search: the paper's box or the robots' codes' box (10 % margin)");
+  p.value("--master-seed", o.master_seed, "S", "the seed the runs' seeds derive from", 0, (1ll << 62));
   p.flag("--embedded", o.embedded, "use the embedded motions even when the shared BVH files exist");
   p.value("--shared", o.shared, "DIR", "the shared data folder (motions/*.bvh)").defaults("../shared/data of the source tree");
   p.value("--source", o.source, "DIR", "the source tree (data/ is read from it)").defaults("this build's source tree");
@@ -69,6 +74,8 @@ Options parse(int argc, char** argv) {
   if (o.quick && !p.given("--oracle")) o.oracle = 40;
   if (o.quick && !p.given("--epochs")) o.epochs = 200;
   o.acceptance = acceptance == "exact" ? opt::VooAcceptance::exact_voronoi : opt::VooAcceptance::paper_radius;
+  o.search.algorithm = search == "cmaes" ? SearchAlgorithm::cmaes : SearchAlgorithm::voo;
+  o.search.region = region == "codes" ? SearchRegion::codes_box : SearchRegion::paper_box;
   o.methods.clear();
   std::stringstream ss(methods);
   for (std::string m; std::getline(ss, m, ',');) {
@@ -84,6 +91,26 @@ using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
 using lego_examples::cli::write_file;
+
+// Every run: its method, motion set, index, seed, best J and best-so-far J after each evaluation
+// (docs/search.md's curves and tests are computed from this file).
+std::string runs_csv(const std::vector<Cell>& cells) {
+  Eigen::Index n = 0;
+  for (const Cell& c : cells)
+    for (const RunResult& r : c.runs) n = std::max(n, r.best_so_far.size());
+  std::string csv = "method,motion,run,seed,best";
+  for (Eigen::Index i = 1; i <= n; ++i) csv += ",e" + std::to_string(i);
+  csv += "\n";
+  for (const Cell& c : cells)
+    for (std::size_t k = 0; k < c.runs.size(); ++k) {
+      const RunResult& r = c.runs[k];
+      csv += std::string(method_name(c.method)) + "," + c.motion + "," + std::to_string(k) + "," + std::to_string(r.seed) + "," +
+             format("%.17g", r.best);
+      for (Eigen::Index i = 0; i < n; ++i) csv += "," + (i < r.best_so_far.size() ? format("%.17g", r.best_so_far(i)) : std::string());
+      csv += "\n";
+    }
+  return csv;
+}
 
 std::string bvh_path(const Options& o, const PaperMotion& m) { return o.shared + "/motions/" + m.id + ".bvh"; }
 
@@ -154,6 +181,8 @@ int run(const Options& o) {
   eo.runs = runs;
   eo.threads = o.threads;
   eo.voo.acceptance = o.acceptance;
+  eo.search = o.search;
+  eo.master_seed = o.master_seed;
   eo.progress = [&](double fraction, const std::string& line) { progress.update(fraction, line); };
   progress.note("experiments: " + std::to_string(o.methods.size()) + " methods x 4 motion sets x " + std::to_string(runs) +
                 " runs x 46 evaluations");
@@ -172,6 +201,7 @@ int run(const Options& o) {
   const report::Table1 table = report::table1(cells, o.methods, set_names, load_paper_table1(o.source + "/data/paper_table1.csv"),
                                               runs, paper_rule ? "paper's radius rule" : "exact Voronoi acceptance");
   write_file(out / "table1.csv", table.csv);
+  write_file(out / "runs.csv", runs_csv(cells));
   write_file(out / "table1.md", "# Table I (reproduced)\n\n" + table.note + table.markdown + table.reductions);
 
   std::vector<report::ConvergenceSeries> series;  // Fig. 3
@@ -226,12 +256,15 @@ int run(const Options& o) {
   end("figures and files");
 
   const report::PaperReport pr{"reproduce_paper" + std::string(o.quick ? " --quick" : "") + " --threads " + std::to_string(o.threads) +
-                                   (paper_rule ? "" : " --acceptance exact"),
+                                   (paper_rule ? "" : " --acceptance exact") +
+                                   (o.search.algorithm == SearchAlgorithm::cmaes ? " --search cmaes" : "") +
+                                   (o.search.region == SearchRegion::codes_box ? " --region codes" : "") +
+                                   (o.master_seed != paper_master_seed ? " --master-seed " + std::to_string(o.master_seed) : ""),
                                where, epochs, o.iso_weight, lt.seed, table, oracle, strip_note, codes, best_lines,
                                {std::begin(models.final_mse), std::end(models.final_mse)},
                                stage_rows + "| total | " + format("%.2f", since(t_start)) + " |\n"};
   write_file(out / "report.md", report::paper_report_md(pr));
-  progress.note("wrote " + out.string() + " (table1.md/.csv, convergence_dance.svg, latent_map.svg, best_*.xml/.html, report.md)");
+  progress.note("wrote " + out.string() + " (table1.md/.csv, runs.csv, convergence_dance.svg, latent_map.svg, best_*.xml/.html, report.md)");
   if (!o.quiet) std::cerr << table.markdown << table.reductions;
   return 0;
 }

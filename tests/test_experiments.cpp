@@ -117,3 +117,55 @@ BOOST_AUTO_TEST_CASE(experiments_do_not_depend_on_the_thread_count) {
   const std::vector<double> ob = oracle_samples(m1, Method::screw_isoae, sets[0], 6, 11, o);
   BOOST_TEST(oa == ob);
 }
+
+BOOST_AUTO_TEST_CASE(lego_plus_searches_the_codes_box_with_cmaes) {
+  const io::CsvTable s = io::load_csv_table(std::string(LEGO_SOURCE_DIR) + "/data/robots_screw.csv");
+  const io::CsvTable d = io::load_csv_table(std::string(LEGO_SOURCE_DIR) + "/data/robots_dh.csv");
+  LatentTrainOptions lt;
+  lt.epochs = 20;
+  const LatentModels m = train_latent_models(s.values.transpose(), d.values.transpose(), lt);
+  // The robots in every method's space: codes under each model, the screw vectors for the baseline.
+  const Eigen::Index N = s.values.rows();
+  BOOST_TEST(method_codes(m, Method::screw_isoae).rows() == 2);
+  BOOST_TEST(method_codes(m, Method::screw_isoae_3d).rows() == 3);
+  BOOST_TEST(method_codes(m, Method::baseline).rows() == 120);
+  BOOST_TEST(method_codes(m, Method::dh_isoae).cols() == N);
+  BOOST_TEST((method_codes(m, Method::lego_plus).array() == method_codes(m, Method::screw_isoae).array()).all());
+  const Eigen::MatrixXd Z0 = m.screw_isoae.encode_columns(s.values.transpose());
+  BOOST_TEST((method_codes(m, Method::screw_isoae) - Z0).cwiseAbs().maxCoeff() == 0.0);
+
+  const ExperimentOptions o;
+  BOOST_TEST(int(method_search(Method::lego_plus, o).algorithm) == int(SearchAlgorithm::cmaes));
+  BOOST_TEST(int(method_search(Method::screw_isoae, o).algorithm) == int(SearchAlgorithm::voo));
+  const opt::Box box = search_box(m, Method::lego_plus, method_search(Method::lego_plus, o), o.box_half_width);
+  const Eigen::MatrixXd& Z = method_codes(m, Method::screw_isoae);
+  for (int i = 0; i < 2; ++i) {
+    const double lo = Z.row(i).minCoeff(), hi = Z.row(i).maxCoeff(), margin = 0.1 * (hi - lo);
+    BOOST_TEST(std::abs(box.lower()(i) - std::max(lo - margin, -15.0)) < 1e-12);
+    BOOST_TEST(std::abs(box.upper()(i) - std::min(hi + margin, 15.0)) < 1e-12);
+  }
+  // The paper's box for the others; the codes' box of the baseline is its robots' range.
+  const opt::Box paper = search_box(m, Method::screw_isoae, o.search, o.box_half_width);
+  BOOST_TEST((paper.lower().array() == -15.0).all());
+  SearchSpec codes;
+  codes.region = SearchRegion::codes_box;
+  const opt::Box b120 = search_box(m, Method::baseline, codes, o.box_half_width);
+  BOOST_TEST(b120.dim() == 120);
+  BOOST_TEST((b120.upper() - b120.lower()).maxCoeff() < 30.0);
+
+  // A lego_plus run evaluates only inside that box, and differs from the paper's VOO on the same seed.
+  retarget::HumanMotion wave = load_motion_file(embedded("141_16"));
+  wave.joi = Eigen::Matrix3Xd(wave.joi.leftCols(6 * 8));
+  wave.neck = Eigen::Matrix3Xd(wave.neck.leftCols(8));
+  const std::vector<MotionSet> sets = {{"wave8", {wave}}};
+  ExperimentOptions small;
+  small.runs = 1;
+  small.voo.n_init = 4;
+  small.voo.iterations = 8;
+  const std::vector<Cell> cells = run_experiments(m, {Method::screw_isoae, Method::lego_plus}, sets, small);
+  const RunResult& plus = cells[1].runs[0];
+  BOOST_TEST_REQUIRE(plus.best_point.size() == 2);
+  BOOST_TEST(plus.best_so_far.size() == 12);  // the same budget of full evaluations
+  BOOST_TEST(box.contains(plus.best_point));
+  BOOST_TEST(plus.best_so_far(0) != cells[0].runs[0].best_so_far(0));
+}

@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <set>
 #include <sstream>
 #include <string>
@@ -41,17 +42,8 @@ fs::path fresh_dir(const std::string& name) {
   fs::create_directories(d);
   return d;
 }
-}  // namespace
-
-BOOST_AUTO_TEST_CASE(quick_run_writes_every_output) {
-  const fs::path work = fresh_dir("lego_reproduce_paper_quick"), out = work / "fresh" / "results";  // made by the program
-  const std::string cmd = "\"" + kExe + "\" --quick --threads 2 --out \"" + out.string() + "\" 2> \"" +
-                          (work / "stderr.txt").string() + "\"";
-  BOOST_TEST_REQUIRE(std::system(cmd.c_str()) == 0, "failed: " << cmd << "\n" << slurp(work / "stderr.txt"));
-  BOOST_TEST(slurp(work / "stderr.txt").find("motions from") != std::string::npos);
-
-  // table1.csv: the columns, 5 methods × 4 motions, every row as wide as the header, numeric means.
-  const std::string csv = slurp(out / "table1.csv");
+// The fields of every line of a CSV text (no quoting: the program writes none).
+std::vector<std::vector<std::string>> csv_rows(const std::string& csv) {
   std::vector<std::vector<std::string>> rows;
   std::istringstream lines(csv);
   for (std::string line; std::getline(lines, line);) {
@@ -61,7 +53,21 @@ BOOST_AUTO_TEST_CASE(quick_run_writes_every_output) {
     if (!line.empty() && line.back() == ',') fields.emplace_back();
     rows.push_back(fields);
   }
-  BOOST_TEST_REQUIRE(rows.size() == 21u);
+  return rows;
+}
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(quick_run_writes_every_output) {
+  const fs::path work = fresh_dir("lego_reproduce_paper_quick"), out = work / "fresh" / "results";  // made by the program
+  const std::string cmd = "\"" + kExe + "\" --quick --threads 2 --out \"" + out.string() + "\" 2> \"" +
+                          (work / "stderr.txt").string() + "\"";
+  BOOST_TEST_REQUIRE(std::system(cmd.c_str()) == 0, "failed: " << cmd << "\n" << slurp(work / "stderr.txt"));
+  BOOST_TEST(slurp(work / "stderr.txt").find("motions from") != std::string::npos);
+
+  // table1.csv: the columns, 6 methods × 4 motions, every row as wide as the header, numeric means.
+  const std::string csv = slurp(out / "table1.csv");
+  const std::vector<std::vector<std::string>> rows = csv_rows(csv);
+  BOOST_TEST_REQUIRE(rows.size() == 25u);
   const std::vector<std::string> first = {"method", "motion", "mean", "std", "p_vs_ours"};
   BOOST_TEST_REQUIRE(rows[0].size() >= first.size());
   BOOST_TEST(std::vector<std::string>(rows[0].begin(), rows[0].begin() + 5) == first);
@@ -71,9 +77,26 @@ BOOST_AUTO_TEST_CASE(quick_run_writes_every_output) {
     BOOST_TEST(!lego::parse_finite_double(rows[r][2], mean), "row " << r << " mean '" << rows[r][2] << "'");
     BOOST_TEST(mean > 0);
   }
-  for (const char* m : {"baseline", "dh_isoae", "screw_isoae", "screw_ae", "screw_isoae_3d"})
+  for (const char* m : {"baseline", "dh_isoae", "screw_isoae", "screw_ae", "screw_isoae_3d", "lego_plus"})
     for (const char* mo : {"wave", "dance", "swim", "set"})
       BOOST_TEST(csv.find(std::string("\n") + m + "," + mo + ",") != std::string::npos, m << " " << mo);
+
+  // runs.csv: one row per run (--quick: 1 per cell), its best and the best-so-far after each of the
+  // 46 evaluations, non-increasing and ending at the best.
+  const std::vector<std::vector<std::string>> runs = csv_rows(slurp(out / "runs.csv"));
+  BOOST_TEST_REQUIRE(runs.size() == 25u);
+  BOOST_TEST_REQUIRE(runs[0].size() == 5u + 46u);
+  for (std::size_t r = 1; r < runs.size(); ++r) {
+    BOOST_TEST_REQUIRE(runs[r].size() == runs[0].size(), "run row " << r);
+    double best = 0, previous = std::numeric_limits<double>::infinity(), v = 0;
+    BOOST_TEST_REQUIRE(!lego::parse_finite_double(runs[r][4], best));
+    for (std::size_t i = 5; i < runs[r].size(); ++i) {
+      BOOST_TEST_REQUIRE(!lego::parse_finite_double(runs[r][i], v), "run row " << r << " column " << i);
+      BOOST_TEST(v <= previous);
+      previous = v;
+    }
+    BOOST_TEST(v == best);
+  }
 
   for (const char* f : {"table1.md", "report.md"}) BOOST_TEST(slurp(out / f).find("| method |") != std::string::npos, f);
   for (const char* f : {"convergence_dance.svg", "latent_map.svg"}) {

@@ -6,7 +6,9 @@
 // step: joints whose step would cross a limit are pinned at that limit and the step is re-solved for
 // the others (so the step saturates at the limits instead of being clamped afterwards). Steps are
 // scaled so no joint moves more than max_step; λ² adapts as in Levenberg–Marquardt (smaller after a
-// step that lowers the cost, larger after one that does not). The best iterate is returned.
+// step that lowers the cost, larger after one that does not). The best iterate is returned. For speed
+// the active-set solve may be cut short and a rejected step halved before the damping rises
+// (IkOptions::max_active_set_passes, backtracking_halvings; the retargeting settings use both).
 #include <algorithm>
 #include <cmath>
 #include <cstddef>

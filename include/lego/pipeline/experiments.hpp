@@ -1,6 +1,6 @@
 #pragma once
 // The paper's experimental protocol (§V, App. E; constants in protocol.hpp): every method searches its
-// box [−15, 15]^d with VOO (16 initial + 30 iterations = 46 evaluations) on each motion and on the
+// box [−15, 15]^d (or another search: SearchSpec, docs/search.md) with VOO (16 initial + 30 iterations = 46 evaluations) on each motion and on the
 // motion set, in 10 runs whose seeds derive from the master seed 123456789 (run k:
 // Rng::derive_seed(master, k), shared by all methods and motions, "ten shared seeds"); a run reports
 // its best-within-budget J and its best-so-far curve. The oracle of Fig. 3's inset is J at uniform
@@ -24,6 +24,7 @@
 #include "lego/core/parallel.hpp"
 #include "lego/core/rng.hpp"
 #include "lego/opt/box.hpp"
+#include "lego/opt/cmaes.hpp"
 #include "lego/opt/voo.hpp"
 #include "lego/pipeline/latent_models.hpp"
 #include "lego/pipeline/objective.hpp"
@@ -39,12 +40,35 @@ struct MotionSetTpl {
 };
 using MotionSet = MotionSetTpl<double>;
 
+// How a method's runs search its space (docs/search.md): the algorithm, with the same budget of
+// full objective evaluations (VOO's n_init + iterations), and the region.
+enum class SearchAlgorithm { voo, cmaes };
+enum class SearchRegion {
+  paper_box,  // [−w, w]^d (the paper)
+  codes_box,  // the training robots' codes' range widened by `margin` of its extent, clipped to the paper box
+};
+struct SearchSpec {
+  SearchAlgorithm algorithm = SearchAlgorithm::voo;
+  SearchRegion region = SearchRegion::paper_box;
+  double margin = 0.1;
+};
+
+// lego_plus's search, chosen by the rule of docs/search.md on validation seeds before its Table I run.
+inline SearchSpec lego_plus_search() {
+  SearchSpec s;
+  s.algorithm = SearchAlgorithm::cmaes;
+  s.region = SearchRegion::codes_box;
+  return s;
+}
+
 template <class Scalar>
 struct ExperimentOptionsTpl {
   std::uint64_t master_seed = paper_master_seed;
   int runs = paper_runs;
   double box_half_width = paper_box_half_width;  // the box [−w, w]^d of every method
   opt::VooOptions voo = paper_voo_options();     // voo.threads is ignored (runs are the jobs)
+  SearchSpec search{};                           // every method's but lego_plus's (lego_plus_search)
+  opt::CmaEsOptions cmaes{};                     // for SearchAlgorithm::cmaes; its budget is VOO's
   ObjectiveOptionsTpl<Scalar> objective{};
   int threads = 2;
   // Called (serialised) after every finished run: the share of the work done (runs weighted by their
@@ -98,6 +122,36 @@ ObjectiveValueTpl<S> evaluate_method(const LatentModelsTpl<S>& models, Method m,
   return J;
 }
 
+// The search of method m's runs: lego_plus_search() for lego_plus, options.search otherwise.
+template <class S>
+SearchSpec method_search(Method m, const ExperimentOptionsTpl<S>& options) {
+  return m == Method::lego_plus ? lego_plus_search() : options.search;
+}
+
+// The box method m's runs search: the paper's [−w, w]^d, or the box of its training robots' codes.
+template <class S>
+opt::BoxTpl<S> search_box(const LatentModelsTpl<S>& models, Method m, const SearchSpec& search, double half_width) {
+  const opt::BoxTpl<S> paper = opt::BoxTpl<S>::cube(method_dim(m), S(-half_width), S(half_width));
+  if (search.region == SearchRegion::paper_box) return paper;
+  return opt::data_box(method_codes(models, m), S(search.margin), paper);
+}
+
+// One run of `search` on f over `box` with the budget of `options.voo` (n_init + iterations full
+// evaluations), sequential, drawing only from rng.
+template <class S, class F>
+opt::SearchResultTpl<S> run_search(F&& f, const opt::BoxTpl<S>& box, const SearchSpec& search,
+                                   const ExperimentOptionsTpl<S>& options, Rng& rng) {
+  if (search.algorithm == SearchAlgorithm::cmaes) {
+    opt::CmaEsOptions c = options.cmaes;
+    c.evaluations = options.voo.n_init + options.voo.iterations;
+    c.threads = 1;
+    return opt::minimize_cmaes(f, box, c, rng);
+  }
+  opt::VooOptions voo = options.voo;
+  voo.threads = 1;
+  return opt::minimize(f, box, voo, rng);
+}
+
 // The run seeds of the protocol: derive_seed(master, k), k = 0 .. runs − 1.
 inline std::vector<std::uint64_t> run_seeds(std::uint64_t master, int runs) {
   std::vector<std::uint64_t> s;
@@ -134,14 +188,12 @@ std::vector<CellTpl<S>> run_experiments(const LatentModelsTpl<S>& models, const 
   int done = 0;
   double cost_done = 0, cost_total = 0;
   for (const Job& job : jobs) cost_total += job.cost;
-  opt::VooOptions voo = options.voo;
-  voo.threads = 1;
+  std::vector<opt::BoxTpl<S>> boxes;  // per cell
+  for (const CellTpl<S>& c : cells) boxes.push_back(search_box(models, c.method, method_search(c.method, options), options.box_half_width));
   parallel_for(int(jobs.size()), options.threads, [&](int j, int worker) {
     const Job& job = jobs[std::size_t(j)];
     CellTpl<S>& cell = cells[std::size_t(job.cell)];
     const MotionSetTpl<S>& set = sets[std::size_t(job.set)];
-    const int d = method_dim(cell.method);
-    const opt::BoxTpl<S> box = opt::BoxTpl<S>::cube(d, S(-options.box_half_width), S(options.box_half_width));
     RunResultTpl<S>& out = cell.runs[std::size_t(job.run)];
     out.seed = seeds[std::size_t(job.run)];
     Rng rng(out.seed);
@@ -149,7 +201,7 @@ std::vector<CellTpl<S>> run_experiments(const LatentModelsTpl<S>& models, const 
     auto f = [&](const Eigen::Ref<const VectorX<S>>& z) {
       return evaluate_method(models, cell.method, z, set, w, options.objective).value;
     };
-    const opt::VooResultTpl<S> r = opt::minimize(f, box, voo, rng);
+    const opt::SearchResultTpl<S> r = run_search(f, boxes[std::size_t(job.cell)], method_search(cell.method, options), options, rng);
     out.best = r.best_value;
     out.best_point = r.has_best() ? r.best_point : VectorX<S>();
     out.best_so_far = r.best_so_far;

@@ -20,9 +20,14 @@
 namespace lego::pipeline {
 
 // The searched design spaces, in Table I order.
-enum class Method { baseline, dh_isoae, screw_isoae, screw_ae, screw_isoae_3d };
-inline constexpr Method all_methods[] = {Method::baseline, Method::dh_isoae, Method::screw_isoae, Method::screw_ae,
-                                         Method::screw_isoae_3d};
+// lego_plus searches the Screw + IsoAE space with the search of docs/search.md (experiments.hpp:
+// method_search) instead of the paper's VOO over [−15, 15]².
+enum class Method { baseline, dh_isoae, screw_isoae, screw_ae, screw_isoae_3d, lego_plus };
+inline constexpr Method all_methods[] = {Method::baseline, Method::dh_isoae,       Method::screw_isoae,
+                                         Method::screw_ae, Method::screw_isoae_3d, Method::lego_plus};
+// The paper's five (Table I and the ablation).
+inline constexpr Method paper_methods[] = {Method::baseline, Method::dh_isoae, Method::screw_isoae, Method::screw_ae,
+                                           Method::screw_isoae_3d};
 
 // The method's id in table1.csv.
 inline const char* method_name(Method m) {
@@ -32,6 +37,7 @@ inline const char* method_name(Method m) {
     case Method::screw_isoae: return "screw_isoae";
     case Method::screw_ae: return "screw_ae";
     case Method::screw_isoae_3d: return "screw_isoae_3d";
+    case Method::lego_plus: return "lego_plus";
   }
   return "?";
 }
@@ -44,6 +50,7 @@ inline const char* method_label(Method m) {
     case Method::screw_isoae: return "Screw + IsoAE (2-D, ours)";
     case Method::screw_ae: return "Screw + AE (2-D)";
     case Method::screw_isoae_3d: return "Screw + IsoAE (3-D)";
+    case Method::lego_plus: return "lego+ (Screw + IsoAE, docs/search.md)";
   }
   return "?";
 }
@@ -71,6 +78,9 @@ struct LatentModelsTpl {
   LatentTrainOptions options;
   // Final training reconstruction MSE per model (screw_isoae, screw_ae, screw_isoae_3d, dh_isoae).
   Scalar final_mse[4] = {0, 0, 0, 0};
+  // Where the training robots lie in each method's search space (d × N): their codes under each model
+  // in the order of final_mse, then the 120-D screw vectors themselves (the baseline's space).
+  MatrixX<Scalar> codes[5];
 };
 using LatentModels = LatentModelsTpl<double>;
 
@@ -105,7 +115,25 @@ LatentModelsTpl<typename DS::Scalar> train_latent_models(const Eigen::MatrixBase
       case 3: m.final_mse[3] = last(nn::train(m.dh_isoae, dh, opts(options.iso_weight, 2))); break;
     }
   });
+  m.codes[0] = m.screw_isoae.encode_columns(screw);
+  m.codes[1] = m.screw_ae.encode_columns(screw);
+  m.codes[2] = m.screw_isoae_3d.encode_columns(screw);
+  m.codes[3] = m.dh_isoae.encode_columns(dh);
+  m.codes[4] = screw;
   return m;
+}
+
+// Where the training robots lie in method m's search space (d × N): their codes, or for the baseline
+// their screw vectors. Throws InvalidArgument for models that carry none.
+template <class S>
+const MatrixX<S>& method_codes(const LatentModelsTpl<S>& models, Method m) {
+  const int k = m == Method::screw_isoae || m == Method::lego_plus ? 0
+                : m == Method::screw_ae                             ? 1
+                : m == Method::screw_isoae_3d                       ? 2
+                : m == Method::dh_isoae                             ? 3
+                                                                    : 4;
+  require(models.codes[k].cols() > 0, "method_codes: these models carry no codes (train them with train_latent_models)");
+  return models.codes[k];
 }
 
 // The design vector of method m at point z of its box: g(z) for a latent method, z itself for the
@@ -116,7 +144,8 @@ VectorX<S> method_vector(const LatentModelsTpl<S>& models, Method m, const Eigen
   switch (m) {
     case Method::baseline: return z;
     case Method::dh_isoae: return models.dh_isoae.decode(z);
-    case Method::screw_isoae: return models.screw_isoae.decode(z);
+    case Method::screw_isoae:
+    case Method::lego_plus: return models.screw_isoae.decode(z);
     case Method::screw_ae: return models.screw_ae.decode(z);
     case Method::screw_isoae_3d: return models.screw_isoae_3d.decode(z);
   }

@@ -65,7 +65,9 @@ Table1 table1(const std::vector<pipeline::CellTpl<S>>& cells, const std::vector<
       std::string p, pcell;
       const pipeline::CellTpl<S>* ours = pipeline::find_cell(cells, Method::screw_isoae, set);
       if (ours && m != Method::screw_isoae && !v.empty() && !detail::finite_values(ours->bests()).empty()) {
-        const stats::MannWhitney test = stats::mann_whitney_less(detail::finite_values(ours->bests()), v);
+        // lego_plus is tested the other way round: that it is lower than Screw + IsoAE.
+        const std::vector<double> o = detail::finite_values(ours->bests());
+        const stats::MannWhitney test = m == Method::lego_plus ? stats::mann_whitney_less(v, o) : stats::mann_whitney_less(o, v);
         p = format_number(test.p);
         pcell = " (p = " + detail::p_value(test.p) + ")";
       }
@@ -92,9 +94,16 @@ Table1 table1(const std::vector<pipeline::CellTpl<S>>& cells, const std::vector<
     }
     t.reductions += row + " |\n";
   }
+  if (summary.count("lego_plus") && summary.count("screw_isoae")) {
+    std::string row = "| lego_plus below Screw + IsoAE (ours)";
+    for (const std::string& set : set_names)
+      row += " | " + plot::format("%.1f", 100 * (1 - summary["lego_plus"][set].mean / summary["screw_isoae"][set].mean)) + " %";
+    t.reductions += row + " |\n";
+  }
   t.note = "Best-within-budget J = PA-MPJPE [mm] + 3.5 N_tot over " + std::to_string(runs) +
            " runs (mean ± sample std), 46 VOO evaluations each (" + acceptance +
-           "); p: one-sided Mann–Whitney U that Screw + IsoAE is lower. Paper's numbers in brackets.\n\n";
+           "); p: one-sided Mann–Whitney U that Screw + IsoAE is lower (for lego_plus: that lego_plus is lower; its search: "
+           "docs/search.md). Paper's numbers in brackets.\n\n";
   return t;
 }
 

@@ -158,10 +158,15 @@ void ik_normal_equations(const ModelTpl<S>& model, DataTpl<S>& data, const IkTar
     const auto [first, last] = model.path(carrier);
     for (const int* a = first; a != last; ++a) {
       w.g[*a] += t.weight * w.J.col(*a).dot(e);
-      if (hessian)
-        for (const int* b = first; b != last; ++b) w.H(*a, *b) += t.weight * w.J.col(*a).dot(w.J.col(*b));
+      if (hessian)  // one triangle: the dot product is symmetric to the bit
+        for (const int* b = a; b != last; ++b) w.H(*a, *b) += t.weight * w.J.col(*a).dot(w.J.col(*b));
     }
   }
+  // Paths list joints in increasing order (a parent before its children), so the sums landed in the
+  // upper triangle; mirror it.
+  if (hessian)
+    for (Eigen::Index j = 0; j < w.H.cols(); ++j)
+      for (Eigen::Index i = 0; i < j; ++i) w.H(j, i) = w.H(i, j);
 }
 
 // Cholesky factorisation A = L Lᵀ in place of the n × n column-major A at `a` (L in the lower
@@ -189,8 +194,8 @@ bool cholesky_in_place(S* a, int n, S* inverse_diagonal) {
   return true;
 }
 
-// Solves L Lᵀ x = b in place for the factor of cholesky_in_place, both sweeps down L's contiguous
-// columns, multiplying by the stored reciprocals (no division on the dependency chain).
+// Solves L Lᵀ x = b in place for the factor of cholesky_in_place, multiplying by the stored
+// reciprocals (no division on the dependency chain).
 template <class S>
 void cholesky_solve_in_place(const S* L, const S* inverse_diagonal, int n, S* b) {
   for (int k = 0; k < n; ++k) {
@@ -199,6 +204,8 @@ void cholesky_solve_in_place(const S* L, const S* inverse_diagonal, int n, S* b)
     b[k] = x;
     for (int i = k + 1; i < n; ++i) b[i] -= column_k[i] * x;
   }
+  // Lᵀ x = y down L's columns. (Along L's rows as axpys it is 7 % faster in retargeting, but sums in
+  // another order, and that rounding moves a curated robot's A-pose onto another IK branch.)
   for (int i = n - 1; i >= 0; --i) {
     const S* const column_i = L + std::ptrdiff_t(i) * n;
     S v = b[i];

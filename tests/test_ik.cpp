@@ -149,7 +149,7 @@ BOOST_AUTO_TEST_CASE(constrained_step_is_the_box_quadratic_minimiser) {
     BOOST_TEST((w.dq - best_dq).cwiseAbs().maxCoeff() < 1e-9, "trial " << trial << ": " << w.dq.transpose() << " vs " << best_dq.transpose());
     if (trial % 3 == 0) BOOST_TEST(w.dq[2] == 0.0);  // no target sees it: no step
     for (int j = 0; j < n; ++j) active_cases += std::abs(w.q[j] + best_dq[j] - 0.3) < 1e-12 || std::abs(w.q[j] + best_dq[j] + 0.2) < 1e-12;
-    // Cut short, the step is still feasible and no worse than not moving.
+    // Cut short, the step is still feasible (ik keeps it only if it lowers the true cost).
     BOOST_TEST_REQUIRE(kinematics::detail::ik_constrained_step(model, w, lambda2, 1));
     for (int j = 0; j < n; ++j) BOOST_TEST_REQUIRE(model.joint(j).within_limits(w.q[j] + w.dq[j]));
   }

@@ -145,4 +145,16 @@ BOOST_AUTO_TEST_CASE(table1_of_synthetic_runs) {
   BOOST_TEST(t.markdown.find("150.5 ± 0.7 (p = 0.100) [paper 152.2 ± 13.9] (1 runs failed)") != std::string::npos);
   BOOST_TEST(t.reductions.find("| vs baseline (ours; paper) | 32.9 %; 35.9 % |") != std::string::npos);
   BOOST_CHECK_THROW(report::table1(cells, {Method::dh_isoae}, {"wave"}, paper, 3, "rule"), InvalidArgument);
+
+  // lego_plus is tested the other way round (that it is lower than ours) and gets its reduction row.
+  pipeline::Cell plus{Method::lego_plus, "wave", {}};
+  for (int r = 0; r < 3; ++r) {
+    pipeline::RunResult run;
+    run.best = 80.0 + r;
+    plus.runs.push_back(run);
+  }
+  cells.push_back(plus);
+  const report::Table1 t2 = report::table1(cells, {Method::screw_isoae, Method::lego_plus}, {"wave"}, paper, 3, "rule");
+  BOOST_TEST(t2.csv.find("lego_plus,wave,81,1,0.05,80,81,82,3,0,,\n") != std::string::npos, t2.csv);
+  BOOST_TEST(t2.reductions.find("| lego_plus below Screw + IsoAE (ours) | 19.8 % |") != std::string::npos, t2.reductions);
 }

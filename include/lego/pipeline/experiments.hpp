@@ -1,7 +1,7 @@
 #pragma once
 // The paper's experimental protocol (§V, App. E; constants in protocol.hpp): every method searches its
-// box [−15, 15]^d (or another search: SearchSpec, docs/search.md) with VOO (16 initial + 30 iterations = 46 evaluations) on each motion and on the
-// motion set, in 10 runs whose seeds derive from the master seed 123456789 (run k:
+// box [−15, 15]^d with VOO (16 initial + 30 iterations = 46 evaluations; other searches: SearchSpec,
+// docs/search.md) on each motion and on the motion set, in 10 runs whose seeds derive from the master seed 123456789 (run k:
 // Rng::derive_seed(master, k), shared by all methods and motions, "ten shared seeds"); a run reports
 // its best-within-budget J and its best-so-far curve. The oracle of Fig. 3's inset is J at uniform
 // samples of a method's box.

@@ -25,9 +25,6 @@ namespace lego::pipeline {
 enum class Method { baseline, dh_isoae, screw_isoae, screw_ae, screw_isoae_3d, lego_plus };
 inline constexpr Method all_methods[] = {Method::baseline, Method::dh_isoae,       Method::screw_isoae,
                                          Method::screw_ae, Method::screw_isoae_3d, Method::lego_plus};
-// The paper's five (Table I and the ablation).
-inline constexpr Method paper_methods[] = {Method::baseline, Method::dh_isoae, Method::screw_isoae, Method::screw_ae,
-                                           Method::screw_isoae_3d};
 
 // The method's id in table1.csv.
 inline const char* method_name(Method m) {

@@ -46,7 +46,12 @@ endif()
 
 # bench_retarget: the objective (retarget 3 CMU motions + PA-MPJPE) for the humanoid and decoded curated robots, 1 and 2 threads.
 find_package(Threads REQUIRED)
-lego_add_benchmark(bench_retarget LIBS Threads::Threads)
+# With MuJoCo: mj_collision on the exported file of the same robot and frames, the self-collision peer.
+if(TARGET mujoco::mujoco)
+  lego_add_benchmark(bench_retarget LIBS Threads::Threads mujoco::mujoco DEFINES LEGO_HAVE_MUJOCO=1)
+else()
+  lego_add_benchmark(bench_retarget LIBS Threads::Threads)
+endif()
 
 # opt/: what VOO and CMA-ES cost per proposal of their own (ask + tell, the objective excluded); and
 # pipeline/design_study.hpp: design_robot's search on a 2-minute motion (VOO and lego_plus, 1 and 2 threads).

@@ -6,6 +6,12 @@
 // of uniform samples of the paper's latent box (Screw + IsoAE, trained as reproduce_paper trains it),
 // and the Baseline's uniform 120-D samples — per retargeted frame, with the IK iterations per frame
 // as a histogram and the IK statuses, so the cost is explained, not guessed.
+// Feasibility (docs/feasibility.md), on the 20-joint humanoid dressed in its link volumes
+// (design/link_volumes.hpp) over the frames of the CMU dance retargeted onto it:
+// BM_SelfCollision, the check of one frame (every checked pair's exact distance where the bounding
+// spheres allow it, after fk), target ≤ 2 µs, beside MuJoCo's mj_collision on design_mjcf's file of
+// the same robot and frames (each frame's geom poses restored first, a 3 KB copy, counted);
+// BM_RetargetFrame plain and with the collision-aware IK, per frame, target ≤ 2 × plain.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -22,6 +28,15 @@
 #include "lego/opt/box.hpp"
 #include "lego/pipeline/experiments.hpp"
 #include "lego/pipeline/objective.hpp"
+#include "lego/report/design_mjcf.hpp"
+
+#ifdef LEGO_HAVE_MUJOCO
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+
+#include <mujoco/mujoco.h>
+#endif
 
 using namespace lego;
 
@@ -55,7 +70,7 @@ const std::vector<std::pair<std::string, Eigen::VectorXd>>& curated() {
   return designs;
 }
 
-void report(benchmark::State& state, int evaluations_per_iteration) {
+void count_motions(benchmark::State& state, int evaluations_per_iteration) {
   const double motions_per_iteration = 3.0 * evaluations_per_iteration;
   state.counters["motions"] = benchmark::Counter(motions_per_iteration * double(state.iterations()), benchmark::Counter::kIsRate |
                                                                                                    benchmark::Counter::kInvert);
@@ -73,7 +88,7 @@ void BM_Objective_Humanoid(benchmark::State& state) {
     benchmark::DoNotOptimize(J);
   }
   state.SetLabel("J=" + std::to_string(J));
-  report(state, 1);
+  count_motions(state, 1);
 }
 BENCHMARK(BM_Objective_Humanoid)->Unit(benchmark::kMillisecond);
 
@@ -103,7 +118,7 @@ void BM_Objective_Batch(benchmark::State& state) {
     return;
   }
   state.SetLabel(std::to_string(X.cols()) + " designs" + (threads > 1 && reference.size() ? ", identical to 1 thread" : ""));
-  report(state, int(X.cols()));
+  count_motions(state, int(X.cols()));
 }
 BENCHMARK(BM_Objective_Batch)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
@@ -183,6 +198,98 @@ BENCHMARK(BM_Evaluate_LatentUniform)
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1);
 
+// ---- Feasibility: the humanoid in its link volumes, over the dance retargeted onto it ----
+struct Dressed {
+  kinematics::Model model = testing::humanoid_upper_body();
+  geometry::CollisionModel collision = design::design_collision_model(model);
+  retarget::RetargetResult dance;  // plain IK
+  Dressed() {
+    retarget::RetargetWorkspace ws(model, {}, collision);
+    retarget::retarget(model, ws, motions()[1], dance);
+  }
+};
+const Dressed& dressed() {
+  static const Dressed d;
+  return d;
+}
+
+void BM_SelfCollision(benchmark::State& state) {
+  const Dressed& h = dressed();
+  const int F = h.dance.num_frames();
+  std::vector<kinematics::Data> poses(std::size_t(F), kinematics::Data(h.model));
+  for (int f = 0; f < F; ++f) kinematics::fk(h.model, poses[std::size_t(f)], h.dance.joints.col(f));
+  geometry::CollisionData cd(h.collision);
+  int f = 0;
+  long colliding = 0;
+  for (auto _ : state) {
+    const auto r = geometry::self_collision(h.model, poses[std::size_t(f)], h.collision, cd);
+    colliding += r.colliding;
+    benchmark::DoNotOptimize(r.min_distance);
+    if (++f == F) f = 0;
+  }
+  state.SetLabel(std::to_string(h.collision.num_capsules()) + " capsules, " + std::to_string(h.collision.num_pairs()) + " pairs, " +
+                 std::to_string(h.dance.collision_frames) + "/" + std::to_string(F) + " frames in collision");
+  benchmark::DoNotOptimize(colliding);
+}
+BENCHMARK(BM_SelfCollision)->Unit(benchmark::kMicrosecond);
+
+#ifdef LEGO_HAVE_MUJOCO
+void BM_SelfCollision_MuJoCo(benchmark::State& state) {
+  const Dressed& h = dressed();
+  const auto path = std::filesystem::temp_directory_path() / "lego_bench_self_collision.xml";
+  std::ofstream(path) << report::design_mjcf(h.model, "humanoid", 1.0);
+  char error[1000] = "";
+  mjModel* m = mj_loadXML(path.string().c_str(), nullptr, error, sizeof error);
+  if (!m) {
+    state.SkipWithError(error);
+    return;
+  }
+  mjData* d = mj_makeData(m);
+  const int F = h.dance.num_frames();
+  std::vector<mjtNum> xpos(std::size_t(F) * 3 * std::size_t(m->ngeom)), xmat(std::size_t(F) * 9 * std::size_t(m->ngeom));
+  for (int f = 0; f < F; ++f) {
+    for (int j = 0; j < h.model.num_joints(); ++j)
+      d->qpos[m->jnt_qposadr[mj_name2id(m, mjOBJ_JOINT, h.model.joint(j).name.c_str())]] = h.dance.joints(j, f);
+    mj_kinematics(m, d);
+    std::memcpy(&xpos[std::size_t(f) * 3 * m->ngeom], d->geom_xpos, sizeof(mjtNum) * 3 * m->ngeom);
+    std::memcpy(&xmat[std::size_t(f) * 9 * m->ngeom], d->geom_xmat, sizeof(mjtNum) * 9 * m->ngeom);
+  }
+  int f = 0;
+  long contacts = 0;
+  for (auto _ : state) {
+    std::memcpy(d->geom_xpos, &xpos[std::size_t(f) * 3 * m->ngeom], sizeof(mjtNum) * 3 * m->ngeom);
+    std::memcpy(d->geom_xmat, &xmat[std::size_t(f) * 9 * m->ngeom], sizeof(mjtNum) * 9 * m->ngeom);
+    mj_collision(m, d);
+    contacts += d->ncon;
+    if (++f == F) f = 0;
+  }
+  benchmark::DoNotOptimize(contacts);
+  state.SetLabel(std::to_string(m->ngeom) + " geoms (" + std::to_string(m->nexclude) + " excluded body pairs)");
+  mj_deleteData(d);
+  mj_deleteModel(m);
+  std::filesystem::remove(path);
+}
+BENCHMARK(BM_SelfCollision_MuJoCo)->Unit(benchmark::kMicrosecond);
+#endif
+
+// Arg 0: the paper's IK; 1: collision-aware. Per frame of the dance.
+void BM_RetargetFrame(benchmark::State& state) {
+  const Dressed& h = dressed();
+  retarget::RetargetWorkspace ws(h.model, {}, h.collision);
+  retarget::RetargetOptions options;
+  options.collision.enabled = state.range(0) == 1;
+  retarget::RetargetResult r;
+  for (auto _ : state) {
+    retarget::retarget(h.model, ws, motions()[1], r, options);
+    benchmark::DoNotOptimize(r.joints.data());
+  }
+  const int F = motions()[1].num_frames();
+  state.counters["frame"] = benchmark::Counter(double(F) * double(state.iterations()), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["iterations_per_frame"] = double(r.ik.iterations) / F;
+  state.SetLabel(std::to_string(r.collision_frames) + "/" + std::to_string(F) + " frames in collision");
+}
+BENCHMARK(BM_RetargetFrame)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -198,7 +305,7 @@ int main(int argc, char** argv) {
                                      benchmark::DoNotOptimize(J);
                                    }
                                    s.SetLabel("N_tot=" + std::to_string(design::screw_n_tot(x)) + " J=" + std::to_string(J));
-                                   report(s, 1);
+                                   count_motions(s, 1);
                                  })
         ->Unit(benchmark::kMillisecond);
   benchmark::Initialize(&argc, argv);

@@ -4,6 +4,8 @@
 // writes, under --out:
 //   data/robots_screw.csv   id, then the 120 screw values (torso, neck, right arm; ωx ωy ωz qx qy qz per slot)
 //   data/robots_dh.csv      id, then the 105 DH values (θ d a α τ per slot, the right TCP last)
+//   data/joint_ranges.csv   per half-layout slot, the median range about the A-pose of the curated
+//                           robots' limited joints (design/joint_ranges.hpp; not with --gallery)
 //   docs/robots/<id>.svg    front and side views of the curated upper body at the A-pose and of its decoded design
 //   docs/robots.md          the gallery: thumbnails, joints per group, N_tot, scale, arm asymmetry
 // Defaults: the shared robots folder, the repo's data/curation, the repo root. A robot without a
@@ -80,7 +82,8 @@ int main(int argc, char** argv) {
   bool quiet = false;
   lego_examples::cli::Parser p("curate_dataset",
                                "Curates every robot of ROBOTS.tsv and writes the dataset (data/robots_screw.csv,\n"
-                               "data/robots_dh.csv) and the gallery (docs/robots.md, docs/robots/<id>.svg) under --out.");
+                               "data/robots_dh.csv, data/joint_ranges.csv) and the gallery (docs/robots.md,\n"
+                               "docs/robots/<id>.svg) under --out.");
   p.value("--robots", robots_dir, "DIR", "the robot folders (ROBOTS.tsv next to or inside DIR)").defaults("the shared data's robots/");
   p.value("--curation", curation_dir, "DIR", "the curation files <id>.xml (a robot without one is curated automatically)")
       .defaults("data/curation of the source tree");
@@ -105,6 +108,7 @@ int main(int argc, char** argv) {
     std::vector<ScrewVector> screw_rows;
     std::vector<DhVector> dh_rows;
     std::vector<report::GalleryRow> rows;
+    std::vector<CuratedRobot> curated;  // for the joint ranges
     const auto list = read_robot_list(robots);
     progress.begin("curating " + std::to_string(list.size()) + " robots");
     for (const Entry& entry : list) {
@@ -146,6 +150,7 @@ int main(int argc, char** argv) {
         screw.ids.push_back(id);
         screw_rows.push_back(half_vector(f));
         dh_rows.push_back(dh_vector(features_dh));
+        if (!gallery_only) curated.push_back(r);
       } catch (const CurationRefused& e) {
         row.source = "refused";
         row.failure = std::string("refused (") + refusal_name(e.reason()) + "): " + e.what();
@@ -171,6 +176,7 @@ int main(int argc, char** argv) {
     } else {
       write_file(out / "data" / "robots_screw.csv", io::csv_table_text(screw, "%.17g"));
       write_file(out / "data" / "robots_dh.csv", io::csv_table_text(dh, "%.17g"));
+      write_file(out / "data" / "joint_ranges.csv", joint_ranges_csv(joint_ranges(curated)));
       write_file(out / "docs" / "robots.md", report::robot_gallery_md(rows));
     }
     int failed = 0, automatic = 0, refused = 0;

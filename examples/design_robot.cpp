@@ -39,7 +39,7 @@ struct Options {
   std::vector<std::string> motions;
   std::vector<double> weights;
   UserMotionOptions read;
-  std::string model = "screw_isoae", method = "voo", latent, out, source = LEGO_SOURCE_DIR, command;
+  std::string model = "screw_isoae", method = "voo", latent, out, source = LEGO_SOURCE_DIR, command, collisions = "off";
   int evaluations = 46, seeds = 10, threads = 2;
   std::uint64_t master_seed = paper_master_seed;
   bool quiet = false;
@@ -80,6 +80,8 @@ Options parse(int argc, char** argv) {
   p.choice("--model", o.model, models, "the design space: a latent model of the paper or the 120-D screw vectors");
   p.choice("--method", o.method, {"voo", "cmaes", "lego_plus"},
            "the search: the paper's VOO or CMA-ES over [-15, 15]^d, or lego_plus (CMA-ES in the robots' codes' box, docs/search.md)");
+  p.choice("--collisions", o.collisions, {"on", "off"},
+           "on: feasible designs (docs/feasibility.md): link volumes kept apart by the IK, the dataset's joint ranges, 1 mm per % of frames in collision in J");
   p.value("--evaluations", o.evaluations, "N", "full objective evaluations per seed", 2, 100000);
   p.value("--seeds", o.seeds, "N", "independent searches; the best design over them is kept", 1, 10000);
   p.value("--master-seed", o.master_seed, "S", "the seed the searches' seeds derive from (the paper's experiments: 123456789)", 0, (1ll << 62));
@@ -151,6 +153,12 @@ int run(const Options& o, int rank, int ranks) {
   eo.voo.n_init = std::min(eo.voo.n_init, o.evaluations);
   eo.search = o.method == "lego_plus" ? lego_plus_search() : SearchSpec{o.method == "cmaes" ? SearchAlgorithm::cmaes : SearchAlgorithm::voo};
   eo.objective.weights = o.weights;
+  if (o.collisions == "on") {
+    eo.objective.collisions = true;
+    eo.objective.retarget.collision.enabled = true;
+    eo.objective.lambda_collision = 1;
+    eo.objective.ranges = design::load_joint_ranges(o.source + "/data/joint_ranges.csv");
+  }
   eo.progress = [&](double fraction, const std::string& line) { progress.update(fraction, line); };
 #ifdef LEGO_HAVE_MPI
   if (ranks > 1)  // o.threads workers per rank, as the default runner has
@@ -167,7 +175,8 @@ int run(const Options& o, int rank, int ranks) {
   if (!best) throw Error("no design could be scored: " + (study.runs.empty() ? std::string() : study.runs.front().first_failure));
 
   progress.begin("files");
-  const auto d = method_design(models, space, best->z);
+  auto d = method_design(models, space, best->z);
+  prepare_design(d, eo.objective);
   // The robot at the performer's size: base-to-neck as the motions' mean pelvis-to-neck distance.
   double neck = 0;
   int frames = 0;
@@ -184,9 +193,10 @@ int run(const Options& o, int rank, int ranks) {
     write_file(out / "best.urdf", report::design_urdf(d.model, "best", scale));
     std::string title = "design_robot: ";
     for (std::size_t m = 0; m < names.size(); ++m) title += (m ? ", " : "") + names[m];
+    const retarget::RetargetResult all = retarget::concatenate(ws.results);
     report::ViewerOptions view;
-    view.metres_per_unit = scale;  // capsules as thick as best.xml's
-    write_file(out / "viewer.html", report::viewer_html(d.model, retarget::concatenate(prepared), retarget::concatenate(ws.results),
+    for (double c : all.clearance) view.collision_frames.push_back(char(c < 0));
+    write_file(out / "viewer.html", report::viewer_html(d.model, retarget::concatenate(prepared), all,
                                                         title + " (N_tot = " + std::to_string(d.n_tot) + ", J = " +
                                                             plot::format("%.1f", J.value) + ")", view));
     std::vector<report::ConvergenceSeries> series{{std::string(method_label(space)) + ", " + o.method, {}}};

@@ -1,6 +1,9 @@
 // reproduce_paper: the main job. Trains the latent models on the embedded dataset, runs the paper's
 // experiments (Table I, Fig. 3, Fig. 4; §V and App. E) and writes results/:
-//   table1.md, table1.csv, convergence_dance.svg, latent_map.svg, best_<motion>.xml / .html, report.md
+//   table1.md, table1.csv, runs.csv, best_designs.csv, convergence_dance.svg, latent_map.svg,
+//   best_<motion>.xml / .html, report.md
+// --feasibility runs the same protocol with the designs' feasibility on (docs/feasibility.md): link
+// volumes and the collision-aware IK, the dataset's joint ranges, and λ_c · C in J.
 //
 //   reproduce_paper [--quick] [--threads N] [--out DIR] [--iso-weight W] [--acceptance paper|exact]
 //                   [--methods a,b,...] [--runs N] [--oracle N] [--epochs N] [--embedded] [--shared DIR]
@@ -34,7 +37,8 @@ namespace fs = std::filesystem;
 using plot::format;
 
 struct Options {
-  bool quick = false, embedded = false, quiet = false;
+  bool quick = false, embedded = false, quiet = false, feasibility = false;
+  double collision_weight = 1;
   int threads = 2, runs = paper_runs, oracle = 500, epochs = 1000;
   std::string out = "results", export_motions, shared = LEGO_SHARED_DATA_DIR, source = LEGO_SOURCE_DIR;
   double iso_weight = 1e-7;
@@ -65,6 +69,8 @@ Options parse(int argc, char** argv) {
   p.choice("--region", region, {"paper", "codes"}, "where they search: the paper's box or the robots' codes' box (10 % margin)");
   p.value("--master-seed", o.master_seed, "S", "the seed the runs' seeds derive from", 0, (1ll << 62));
   p.flag("--embedded", o.embedded, "use the embedded motions even when the shared BVH files exist");
+  p.flag("--feasibility", o.feasibility, "link volumes, collision-aware IK, dataset joint ranges, λ_c·C in J (docs/feasibility.md)");
+  p.value("--collision-weight", o.collision_weight, "L", "λ_c of --feasibility: mm per percent of frames in collision", 0, 1e6);
   p.value("--shared", o.shared, "DIR", "the shared data folder (motions/*.bvh)").defaults("../shared/data of the source tree");
   p.value("--source", o.source, "DIR", "the source tree (data/ is read from it)").defaults("this build's source tree");
   p.value("--export-motions", o.export_motions, "DIR", "only write DIR/<id>_joi.csv from the BVH files and exit");
@@ -109,6 +115,38 @@ std::string runs_csv(const std::vector<Cell>& cells) {
       for (Eigen::Index i = 0; i < n; ++i) csv += "," + (i < r.best_so_far.size() ? format("%.17g", r.best_so_far(i)) : std::string());
       csv += "\n";
     }
+  return csv;
+}
+
+// Every run's best design scored again with self-collision checked (and, under --feasibility, with
+// the run's own options): J, its parts and the percentage of frames in collision (C). Without
+// --feasibility checking changes nothing, so J is the run's best exactly.
+std::string best_designs_csv(const LatentModels& models, const std::vector<Cell>& cells, const std::vector<MotionSet>& sets,
+                             const ObjectiveOptions& options, int threads) {
+  ObjectiveOptions checked = options;
+  checked.collisions = true;
+  std::vector<std::pair<const Cell*, std::size_t>> jobs;
+  for (const Cell& c : cells)
+    for (std::size_t k = 0; k < c.runs.size(); ++k) jobs.push_back({&c, k});
+  std::vector<std::string> rows(jobs.size());
+  parallel_for(int(jobs.size()), threads, [&](int i, int) {
+    const auto [c, k] = jobs[std::size_t(i)];
+    const RunResult& r = c->runs[k];
+    std::string row = std::string(method_name(c->method)) + "," + c->motion + "," + std::to_string(k) + ",";
+    const auto set = std::find_if(sets.begin(), sets.end(), [&](const MotionSet& s) { return s.name == c->motion; });
+    if (r.best_point.size() == 0 || set == sets.end()) {
+      rows[std::size_t(i)] = row + "inf,,,,\n";
+      return;
+    }
+    ObjectiveWorkspace ws;
+    const ObjectiveValue J = evaluate_method(models, c->method, r.best_point, *set, ws, checked);
+    double clearance = std::numeric_limits<double>::infinity();
+    for (const MotionScore& m : J.motions) clearance = std::min(clearance, m.min_clearance);
+    rows[std::size_t(i)] = row + format("%.17g", J.value) + "," + format("%.17g", J.pa_mpjpe_sum_mm) + "," + std::to_string(J.n_tot) +
+                           "," + format("%.17g", J.collision_percent) + "," + format("%.17g", clearance) + "\n";
+  });
+  std::string csv = "method,motion,run,J,pa_mpjpe_sum_mm,n_tot,collision_percent,min_clearance_base_to_neck\n";
+  for (const std::string& row : rows) csv += row;
   return csv;
 }
 
@@ -183,6 +221,12 @@ int run(const Options& o) {
   eo.voo.acceptance = o.acceptance;
   eo.search = o.search;
   eo.master_seed = o.master_seed;
+  if (o.feasibility) {
+    eo.objective.collisions = true;
+    eo.objective.retarget.collision.enabled = true;
+    eo.objective.lambda_collision = o.collision_weight;
+    eo.objective.ranges = design::load_joint_ranges(o.source + "/data/joint_ranges.csv");
+  }
   eo.progress = [&](double fraction, const std::string& line) { progress.update(fraction, line); };
   progress.note("experiments: " + std::to_string(o.methods.size()) + " methods x 4 motion sets x " + std::to_string(runs) +
                 " runs x 46 evaluations");
@@ -202,6 +246,7 @@ int run(const Options& o) {
                                               runs, paper_rule ? "paper's radius rule" : "exact Voronoi acceptance");
   write_file(out / "table1.csv", table.csv);
   write_file(out / "runs.csv", runs_csv(cells));
+  write_file(out / "best_designs.csv", best_designs_csv(models, cells, sets, eo.objective, o.threads));
   write_file(out / "table1.md", "# Table I (reproduced)\n\n" + table.note + table.markdown + table.reductions);
 
   std::vector<report::ConvergenceSeries> series;  // Fig. 3
@@ -240,10 +285,11 @@ int run(const Options& o) {
   std::string best_lines;
   for (const auto& s : sets) {
     if (!best_z.count(s.name)) continue;
-    const design::DecodedDesign d = method_design(models, Method::screw_isoae, best_z[s.name]);
+    design::DecodedDesign d = method_design(models, Method::screw_isoae, best_z[s.name]);
+    prepare_design(d, eo.objective);
     const double scale = report::base_to_neck_scale(d.model, 0.124);
     write_file(out / ("best_" + s.name + ".xml"), report::design_mjcf(d.model, "best_" + s.name, scale));
-    const ObjectiveValue J = objective(d.model, d.n_tot, s.motions, ws);
+    const ObjectiveValue J = objective(d.model, d.n_tot, s.motions, ws, eo.objective);
     write_file(out / ("best_" + s.name + ".html"),
                report::viewer_html(d.model, retarget::concatenate(s.motions), retarget::concatenate(ws.results),
                                    "best " + s.name + " design (Screw + IsoAE), N_tot = " + std::to_string(d.n_tot) + ", J = " +
@@ -259,7 +305,8 @@ int run(const Options& o) {
                                    (paper_rule ? "" : " --acceptance exact") +
                                    (o.search.algorithm == SearchAlgorithm::cmaes ? " --search cmaes" : "") +
                                    (o.search.region == SearchRegion::codes_box ? " --region codes" : "") +
-                                   (o.master_seed != paper_master_seed ? " --master-seed " + std::to_string(o.master_seed) : ""),
+                                   (o.master_seed != paper_master_seed ? " --master-seed " + std::to_string(o.master_seed) : "") +
+                                   (o.feasibility ? " --feasibility --collision-weight " + format("%g", o.collision_weight) : ""),
                                where, epochs, o.iso_weight, lt.seed, table, oracle, strip_note, codes, best_lines,
                                {std::begin(models.final_mse), std::end(models.final_mse)},
                                stage_rows + "| total | " + format("%.2f", since(t_start)) + " |\n"};

@@ -1,13 +1,19 @@
 // retarget_motion (--robot FILE | --dataset-row ID | --humanoid) --motion FILE.bvh [--fps F]
-//                 [--curation FILE] [--scale S] --out DIR
-// Retargets a BVH motion onto a robot and writes, in DIR: joints.csv (the joint trajectory),
-// joi_human.csv and joi_robot.csv (base, neck and the 6 JOI per frame, metres), metrics.txt and a
-// self-contained viewer.html (report/viewer_html.hpp: a 3-D view of the human and the robot, orbit, play/scrub).
+//                 [--curation FILE] [--scale S] [--avoid-collisions] --out DIR
+// Retargets a motion (a BVH, or wave / dance / swim, the embedded motions) onto a robot and writes, in
+// DIR: joints.csv (the joint trajectory), joi_human.csv and joi_robot.csv (base, neck and the 6 JOI per
+// frame, metres), metrics.txt, a self-contained viewer.html (report/viewer_html.hpp: a 3-D view of
+// the human and the robot, orbit, play/scrub), robot.xml (the design's MJCF in metres with its link
+// volumes as collision capsules), qpos.csv (MuJoCo's qpos of robot.xml per frame: `frame`, then its
+// joints in file order, radians) and collisions.csv (per frame the smallest clearance of the checked
+// capsule pairs, mm; negative: penetration).
 //  --robot FILE       a robot file (MJCF/URDF) curated in data/curation/<folder of FILE>.xml (or
 //                     --curation): scored as the design decode(encode(robot)), in metres
 //  --dataset-row ID   the row ID of data/robots_screw.csv (normalised units; --scale to view in metres)
 //  --humanoid         the 20-joint test humanoid of tests/support (no dataset needed)
-// The last stdout line is "PA-MPJPE_mm=<v> MPJPE_mm=<v> N_tot=<n> frames=<n>".
+//  --avoid-collisions the collision-aware IK (docs/feasibility.md)
+// The last stdout line is "PA-MPJPE_mm=<v> MPJPE_mm=<v> N_tot=<n> frames=<n> collisions=<frames in
+// collision> min_clearance_mm=<v>".
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -75,21 +81,23 @@ using lego_examples::cli::write_file;
 
 int main(int argc, char** argv) {
   std::string robot_file, row, motion_file, out_dir, curation_file;
-  bool humanoid = false;
+  bool humanoid = false, avoid = false;
   double fps = 0, scale_override = 0;
   lego_examples::cli::Parser p("retarget_motion",
-                               "Retargets a BVH motion onto a robot and writes joints.csv, joi_human.csv, joi_robot.csv,\n"
-                               "metrics.txt and viewer.html into --out; the last stdout line is\n"
-                               "\"PA-MPJPE_mm=<v> MPJPE_mm=<v> N_tot=<n> frames=<n>\".",
+                               "Retargets a motion onto a robot and writes joints.csv, joi_human.csv, joi_robot.csv,\n"
+                               "metrics.txt, viewer.html, robot.xml (MJCF with collision capsules), qpos.csv (its MuJoCo\n"
+                               "qpos per frame) and collisions.csv into --out; the last stdout line is \"PA-MPJPE_mm=<v>\n"
+                               "MPJPE_mm=<v> N_tot=<n> frames=<n> collisions=<n> min_clearance_mm=<v>\".",
                                "(--robot FILE | --dataset-row ID | --humanoid) --motion FILE.bvh --out DIR [options]");
   p.value("--robot", robot_file, "FILE", "a robot file (MJCF/URDF), scored as the design decode(encode(robot)), in metres");
   p.value("--dataset-row", row, "ID", "the row ID of data/robots_screw.csv (normalised units; --scale for metres)");
   p.flag("--humanoid", humanoid, "the 20-joint test humanoid (no dataset needed)");
-  p.value("--motion", motion_file, "FILE.bvh", "the human motion").required();
+  p.value("--motion", motion_file, "FILE.bvh", "the human motion: a BVH, or wave | dance | swim (embedded)").required();
   p.out(out_dir, "where the files go").required();
   p.fps(fps, "the file's frame rate (the shared motions: 15, the paper's)");
   p.value("--curation", curation_file, "FILE", "the curation of --robot").defaults("data/curation/<folder of FILE>.xml");
   p.value("--scale", scale_override, "S", "metres per normalised unit of the design", 1e-6, 1e6).defaults("the robot's own");
+  p.flag("--avoid-collisions", avoid, "keep the design's link volumes apart in the IK (docs/feasibility.md)");
   p.parse(argc, argv);
   if (int(!robot_file.empty()) + int(!row.empty()) + int(humanoid) != 1) p.fail("give exactly one of --robot, --dataset-row, --humanoid");
 
@@ -104,11 +112,22 @@ int main(int argc, char** argv) {
     }
     const kinematics::Model& model = design.model;
 
-    retarget::HumanOptions ho;
-    ho.fps = fps;
-    const retarget::HumanMotion human = retarget::load_human_motion(motion_file, ho);
+    retarget::HumanMotion human;
+    std::string embedded;
+    for (const pipeline::PaperMotion& m : pipeline::paper_motions)
+      if (motion_file == m.name) embedded = std::string(LEGO_SOURCE_DIR) + "/data/motions/" + m.id + "_joi.csv";
+    if (!embedded.empty()) {
+      human = pipeline::load_motion_file(embedded);
+    } else {
+      retarget::HumanOptions ho;
+      ho.fps = fps;
+      human = retarget::load_human_motion(motion_file, ho);
+    }
     pipeline::ObjectiveWorkspace ws;
-    const pipeline::ObjectiveValue J = pipeline::objective(model, design.n_tot, human, ws);
+    pipeline::ObjectiveOptions oo;
+    oo.collisions = true;  // checked and reported always; avoided on request
+    oo.retarget.collision.enabled = avoid;
+    const pipeline::ObjectiveValue J = pipeline::objective(model, design.n_tot, human, ws, oo);
     if (!J.ok()) throw Error("the design could not be scored: " + J.failure);
     const retarget::RetargetResult& r = ws.results[0];
     const int F = human.num_frames(), n = model.num_joints();
@@ -148,11 +167,33 @@ int main(int argc, char** argv) {
     }
     write_file(out_dir + "/joi_human.csv", hcsv);
     write_file(out_dir + "/joi_robot.csv", rcsv);
+    // robot.xml in metres (a dataset row without --scale at the 124 mm base-to-neck of the other
+    // exports), its qpos per frame, and the clearance lego found per frame.
+    const bool in_metres = row.empty() || scale_override > 0;
+    const double to_metres = in_metres ? 1.0 : report::base_to_neck_scale(model, 0.124);
+    write_file(out_dir + "/robot.xml", report::design_mjcf(model, design.name, to_metres));
+    const std::vector<int> order = report::design_mjcf_joint_order(model);
+    std::string qcsv = "frame";
+    for (int j : order) qcsv += "," + model.joint(j).name;
+    qcsv += "\n";
+    std::string ccsv = "frame,min_clearance_mm\n";
+    for (int f = 0; f < F; ++f) {
+      qcsv += std::to_string(f);
+      for (int j : order) qcsv += "," + format_number(r.joints(j, f) - model.joint(j).reference);
+      qcsv += "\n";
+      ccsv += std::to_string(f) + "," + format_number(1000 * to_metres * r.clearance[std::size_t(f)]) + "\n";
+    }
+    write_file(out_dir + "/qpos.csv", qcsv);
+    write_file(out_dir + "/collisions.csv", ccsv);
+    const double min_clearance_mm = 1000 * to_metres * r.min_clearance();
     const double out_fps = 1 / human.frame_time;
+    report::ViewerOptions view;
+    for (double c : r.clearance) view.collision_frames.push_back(char(c < 0));
     write_file(out_dir + "/viewer.html",
                report::viewer_html(model, human, r, design.name + " ← " + motion_file.substr(motion_file.find_last_of('/') + 1) +
                                                         " (PA-MPJPE " + number(J.motions[0].pa_mpjpe_mm) + " mm, N_tot " +
-                                                        std::to_string(design.n_tot) + ")"));
+                                                        std::to_string(design.n_tot) + ")",
+                                   view));
 
     const auto& ik = r.ik;
     std::string m;
@@ -168,14 +209,17 @@ int main(int argc, char** argv) {
     m += "ik_stalled_at_limits=" + std::to_string(ik.count(kinematics::IkStatus::stalled_at_limits)) + "\n";
     m += "ik_unreachable=" + std::to_string(ik.count(kinematics::IkStatus::unreachable)) + "\n";
     m += "ik_iterations_per_frame=" + number(double(ik.iterations) / F) + "\n";
+    m += std::string("avoid_collisions=") + (avoid ? "1" : "0") + "\ncollision_frames=" + std::to_string(r.collision_frames) +
+         "\nmin_clearance_mm=" + number(min_clearance_mm) + "\n";
     if (row.empty() || scale_override > 0)
       m += "ik_mean_max_target_error_mm=" + number(ik.mean_error * 1000) + "\n";
     else
       m += "ik_mean_max_target_error_normalised=" + number(ik.mean_error) + "\n";
     write_file(out_dir + "/metrics.txt", m);
     std::fputs(m.c_str(), stdout);
-    std::printf("PA-MPJPE_mm=%s MPJPE_mm=%s N_tot=%d frames=%d\n", number(J.motions[0].pa_mpjpe_mm).c_str(), number(mpjpe).c_str(),
-                design.n_tot, F);
+    std::printf("PA-MPJPE_mm=%s MPJPE_mm=%s N_tot=%d frames=%d collisions=%d min_clearance_mm=%s\n",
+                number(J.motions[0].pa_mpjpe_mm).c_str(), number(mpjpe).c_str(), design.n_tot, F, r.collision_frames,
+                number(min_clearance_mm).c_str());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "retarget_motion: %s\n", e.what());
     return 1;

@@ -1,4 +1,4 @@
-// retarget_table [--write FILE.md] [--fps F] [--ik-sweep | --human]
+// retarget_table [--write FILE.md] [--fps F] [--ik-sweep | --human | --feasibility]
 // Scores every curated robot (data/curation/<id>.xml on the shared data's robots/<id>/) as the design
 // decoded from its 120-D row of data/robots_screw.csv (checked equal to encode(robot)) on the CMU motions of the shared data's motions/ (141_16 wave, 18_15 dance,
 // 79_02 swimming): PA-MPJPE per motion, their sum, N_tot, J = Σ PA-MPJPE + 3.5·N_tot, MPJPE in metres
@@ -8,7 +8,11 @@
 // the same robots and motions: time, iterations per frame, and the PA-MPJPE change against full
 // convergence. --human prints the human side of each motion instead: frames, T-pose, facing,
 // largest pelvis tilt, and how far the CMU Neck joint sits below the shoulders' midpoint.
+// --feasibility instead prints, per robot and on average, J and Σ PA-MPJPE of the same designs with
+// (a) the paper's ±150° ranges, (b) the dataset's joint ranges (data/joint_ranges.csv), (c) the
+// feasibility projection (design/projection.hpp) and (d) both: the measurements of docs/feasibility.md.
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <ctime>
@@ -22,6 +26,8 @@
 #include "doc_block.hpp"
 #include "lego/design/curation.hpp"
 #include "lego/design/decode.hpp"
+#include "lego/design/joint_ranges.hpp"
+#include "lego/design/projection.hpp"
 #include "lego/design/screw_features.hpp"
 #include "lego/core/number.hpp"
 #include "lego/metrics/mpjpe.hpp"
@@ -47,12 +53,82 @@ int fail(const std::string& message) {
   return 1;
 }
 
+// --feasibility: every robot's dataset row scored four ways, (a) as the paper does (±150° about the
+// A-pose), (b) with the dataset's joint ranges, (c) projected, (d) both; the means below.
+int feasibility_table(const std::vector<design::CuratedRobot>& robots, const io::CsvTable& dataset,
+                      const std::vector<retarget::HumanMotion>& motions, lego_examples::Progress& progress) {
+  const std::string file = std::string(LEGO_SOURCE_DIR) + "/data/joint_ranges.csv";
+  const design::JointRanges ranges = design::load_joint_ranges(file);
+  std::ifstream in(file, std::ios::binary);
+  std::ostringstream committed;
+  committed << in.rdbuf();
+  const bool current = committed.str() == design::joint_ranges_csv(design::joint_ranges(robots));
+  constexpr int variants = 4;
+  const char* const names[variants] = {"(a) ±150°", "(b) ranges", "(c) projection", "(d) both"};
+  std::ostringstream t;
+  t << "| robot | N_tot | axes snapped / anchors merged |";
+  for (const char* n : names) t << " J " << n << " |";
+  for (const char* n : names) t << " Σ PA-MPJPE " << n << " |";
+  t << " frames stalled at limits (a / b / c / d) |\n|---|---:|---:|";
+  for (int k = 0; k < 2 * variants; ++k) t << "---:|";
+  t << "---|\n";
+  std::array<double, variants> mean_j{}, mean_pa{};
+  std::array<int, variants> lower{}, higher{}, stalled_total{};
+  int rows = 0, snapped = 0, merged = 0;
+  progress.begin("scoring " + std::to_string(robots.size()) + " robots four ways");
+  for (const design::CuratedRobot& r : robots) {
+    const std::string& id = r.curation.robot;
+    const auto row_at = std::find(dataset.ids.begin(), dataset.ids.end(), id);
+    if (row_at == dataset.ids.end()) throw Error("no row '" + id + "' in data/robots_screw.csv");
+    const Eigen::VectorXd x = dataset.values.row(row_at - dataset.ids.begin()).transpose();
+    const design::ProjectedDesign projected = design::project_design(x);
+    std::array<pipeline::ObjectiveValue, variants> J;
+    std::array<int, variants> stalled{};
+    for (int k = 0; k < variants; ++k) {
+      design::DecodedDesign d = design::decode_screw(k < 2 ? x : Eigen::VectorXd(projected.x));
+      if (k % 2) design::apply_joint_ranges(d, ranges);
+      pipeline::ObjectiveWorkspace ws;
+      J[k] = pipeline::objective(d.model, d.n_tot, motions, ws);
+      if (!J[k].ok()) throw Error(id + ": " + J[k].failure);
+      if (J[k].n_tot != J[0].n_tot) throw Error(id + ": the projection changed N_tot");
+      for (const auto& m : J[k].motions) stalled[k] += m.ik.count(kinematics::IkStatus::stalled_at_limits);
+    }
+    t << "| " << id << " | " << J[0].n_tot << " | " << projected.snapped << " / " << projected.merged << " |";
+    for (int k = 0; k < variants; ++k) t << " " << fixed(J[k].value) << " |";
+    for (int k = 0; k < variants; ++k) t << " " << fixed(J[k].pa_mpjpe_sum_mm) << " |";
+    t << " " << stalled[0] << " / " << stalled[1] << " / " << stalled[2] << " / " << stalled[3] << " |\n";
+    for (int k = 0; k < variants; ++k) {
+      mean_j[k] += J[k].value / double(robots.size());
+      mean_pa[k] += J[k].pa_mpjpe_sum_mm / double(robots.size());
+      lower[k] += J[k].value < J[0].value;
+      higher[k] += J[k].value > J[0].value;
+      stalled_total[k] += stalled[k];
+    }
+    snapped += projected.snapped;
+    merged += projected.merged;
+    ++rows;
+    progress.update(double(rows) / double(robots.size()), id);
+  }
+  progress.end();
+  t << "| **mean** | | " << snapped << " / " << merged << " (total) |";
+  for (int k = 0; k < variants; ++k) t << " **" << fixed(mean_j[k]) << "** |";
+  for (int k = 0; k < variants; ++k) t << " **" << fixed(mean_pa[k]) << "** |";
+  t << " " << stalled_total[0] << " / " << stalled_total[1] << " / " << stalled_total[2] << " / " << stalled_total[3] << " (total) |\n\n";
+  t << rows << " robots, " << motions[0].num_frames() << " + " << motions[1].num_frames() << " + " << motions[2].num_frames()
+    << " frames per robot. J against (a): (b) lower on " << lower[1] << ", higher on " << higher[1] << "; (c) lower on " << lower[2]
+    << ", higher on " << higher[2] << "; (d) lower on " << lower[3] << ", higher on " << higher[3]
+    << ". N_tot is the same in all four (the projection keeps every slot's activity). data/joint_ranges.csv "
+    << (current ? "equals" : "DIFFERS FROM") << " the table recomputed from the robots.\n";
+  std::fputs(t.str().c_str(), stdout);
+  return current ? 0 : 1;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   std::string write_path;
   double fps = 0;
-  bool sweep = false, human = false, quiet = false;
+  bool sweep = false, human = false, feasibility = false, quiet = false;
   lego_examples::cli::Parser p("retarget_table",
                                "Scores every curated robot, as the design decoded from its row of data/robots_screw.csv,\n"
                                "on the three CMU motions of the shared data and prints the Markdown table of\n"
@@ -61,9 +137,11 @@ int main(int argc, char** argv) {
   p.fps(fps, "the files' frame rate");
   p.flag("--ik-sweep", sweep, "instead, measure the IK stopping rule (relative improvement x iteration budget)");
   p.flag("--human", human, "instead, print the human side of each motion (frames, T-pose, facing, pelvis tilt)");
+  p.flag("--feasibility", feasibility,
+         "instead, compare J with +-150 deg ranges, the dataset's joint ranges, the feasibility projection and both");
   p.quiet(quiet);
   p.parse(argc, argv);
-  if (sweep && human) p.fail("give at most one of --ik-sweep and --human");
+  if (int(sweep) + int(human) + int(feasibility) > 1) p.fail("give at most one of --ik-sweep, --human and --feasibility");
   lego_examples::Progress progress("retarget_table", quiet);
 
   try {
@@ -127,6 +205,7 @@ int main(int argc, char** argv) {
     }
 
     const io::CsvTable dataset = io::load_csv_table(std::string(LEGO_SOURCE_DIR) + "/data/robots_screw.csv");
+    if (feasibility) return feasibility_table(robots, dataset, motions, progress);
     double worst_row_difference = 0;
 
     std::ostringstream t;

@@ -144,6 +144,12 @@ if(LEGO_BUILD_EXAMPLES)
             -DMUJOCO_LOAD=${_lego_mujoco_load} -DCHECK_URDF=$<$<BOOL:${LEGO_CHECK_URDF}>:${LEGO_CHECK_URDF}>
             -DMPIRUN=${_lego_mpirun} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/design_robot
             -P ${CMAKE_CURRENT_SOURCE_DIR}/check_design_robot.cmake)
+  # retarget_motion's robot.xml + qpos.csv replayed in MuJoCo: the same frames in collision, the same
+  # clearances (docs/feasibility.md).
+  add_test(NAME retarget_collisions_in_mujoco
+    COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:retarget_motion> -DMUJOCO_LOAD=${_lego_mujoco_load}
+            -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/retarget_collisions -P ${CMAKE_CURRENT_SOURCE_DIR}/check_retarget_collisions.cmake)
+  set_tests_properties(retarget_collisions_in_mujoco PROPERTIES SKIP_REGULAR_EXPRESSION "skipped:")
   add_test(NAME design_robot_reproduces_table1
     COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:design_robot> -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
             -DSHARED_DIR=${LEGO_SHARED_DATA_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/design_robot_table1

@@ -1,4 +1,4 @@
-// design/: screw features, mirroring, decoding, the DH baseline.
+// design/: screw features, mirroring, decoding, the DH baseline, joint ranges, the feasibility projection.
 // The reference throughout is the original robot's own forward kinematics (kinematics::fk on the
 // loaded model, only the curated joints moving), never the decoder: a decoded design must move its
 // shoulders, elbows and wrists exactly as the robot it came from.
@@ -20,7 +20,9 @@
 #include "lego/design/curation.hpp"
 #include "lego/design/decode.hpp"
 #include "lego/design/dh_features.hpp"
+#include "lego/design/joint_ranges.hpp"
 #include "lego/design/mirror.hpp"
+#include "lego/design/projection.hpp"
 #include "lego/design/screw_features.hpp"
 #include "lego/io/load_robot.hpp"
 #include "lego/kinematics/fk.hpp"
@@ -868,3 +870,415 @@ BOOST_AUTO_TEST_CASE(autodiff_differentiates_the_decoder) {
 }
 
 BOOST_AUTO_TEST_SUITE_END()
+
+// ---------------------------------------------------------------------------------------------
+// design/joint_ranges.hpp: the dataset's joint ranges, their file, and decoded designs limited by them.
+namespace ranges_cases {
+
+// A synthetic robot (shoulder and elbow per arm) whose right elbow turns about sign·ŷ, limited to
+// [lower, upper] (unlimited when lower > upper), with the A-pose at every joint's reference except the
+// right elbow at `apose`: its encoded ω is exactly sign·ŷ and its offsets are the limits minus `apose`.
+CuratedRobot elbow_robot(Rng& rng, double sign, double lower, double upper, double apose) {
+  SyntheticSpec spec;
+  spec.count[int(Group::shoulder)] = 1;
+  spec.count[int(Group::elbow)] = 1;
+  CuratedRobot r = synthetic_robot(spec, rng);
+  const int j = r.slots[full_offset(Group::elbow, Side::right)];
+  std::vector<kinematics::Joint> joints = r.robot.model.joints();
+  joints[std::size_t(j)].axis = Vector3d(0, sign, 0);
+  joints[std::size_t(j)].limited = lower <= upper;
+  joints[std::size_t(j)].lower = lower;
+  joints[std::size_t(j)].upper = upper;
+  r.robot.model = kinematics::Model(joints, r.robot.model.frames());
+  r.apose = r.robot.model.reference_configuration();
+  r.apose[j] = apose;
+  return r;
+}
+
+constexpr int elbow_half = half_offset(Group::elbow);
+
+// The limits of decoded joint `name`.
+std::array<double, 2> limits(const DecodedDesign& d, const std::string& name) {
+  const int j = d.model.find_joint(name);
+  BOOST_REQUIRE_MESSAGE(j >= 0, "decoded model lacks joint " << name);
+  BOOST_REQUIRE(d.model.joint(j).limited);
+  return {d.model.joint(j).lower, d.model.joint(j).upper};
+}
+
+std::string read_text(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+BOOST_AUTO_TEST_SUITE(joint_ranges_table)
+
+// Medians by hand: robots A and B flex about +ŷ, C about −ŷ (its range counts reversed); an unlimited
+// and a zero-width elbow do not count. Offsets: A [−2.3, 0.2], B [−0.8, 1.2], C [−0.5, 2.4] → [−2.4, 0.5].
+BOOST_AUTO_TEST_CASE(median_of_three_robots_by_hand) {
+  Rng rng(301);
+  const std::vector<CuratedRobot> robots = {elbow_robot(rng, 1, -2.0, 0.5, 0.3), elbow_robot(rng, 1, -1.0, 1.0, -0.2),
+                                            elbow_robot(rng, -1, -0.4, 2.5, 0.1), elbow_robot(rng, 1, 1, -1, 0.0),
+                                            elbow_robot(rng, 1, 0.7, 0.7, 0.7)};
+  const JointRanges t = joint_ranges(robots);
+  const SlotRange& e = t.slots[elbow_half];
+  BOOST_TEST(e.robots == 3);
+  BOOST_TEST(std::abs(e.lower - -2.3) < 1e-15);
+  BOOST_TEST(std::abs(e.upper - 0.5) < 1e-15);
+  BOOST_TEST((e.axis - Vector3d::UnitY()).norm() < 1e-15);
+  // Even counts take the mean of the middle two: A and B alone.
+  const JointRanges two = joint_ranges(std::vector<CuratedRobot>{robots[0], robots[1]});
+  BOOST_TEST(std::abs(two.slots[elbow_half].lower - -1.55) < 1e-15);
+  BOOST_TEST(std::abs(two.slots[elbow_half].upper - 0.7) < 1e-15);
+  // Slots no limited robot fills keep the default (the synthetic shoulders are unlimited).
+  for (int h : {0, half_offset(Group::neck), half_offset(Group::shoulder), half_offset(Group::wrist)}) {
+    BOOST_TEST(t.slots[std::size_t(h)].robots == 0);
+    BOOST_TEST(t.slots[std::size_t(h)].lower == -default_joint_range());
+    BOOST_TEST(t.slots[std::size_t(h)].upper == default_joint_range());
+  }
+  // A decoded design gets the range in its own axis sense; the left twin gets it mirrored.
+  DecodedDesign a = decode_screw(half_vector(encode_screw(robots[0])));
+  DecodedDesign c = decode_screw(half_vector(encode_screw(robots[2])));
+  apply_joint_ranges(a, t);
+  apply_joint_ranges(c, t);
+  const auto ar = limits(a, "r_elbow_0"), al = limits(a, "l_elbow_0"), cr = limits(c, "r_elbow_0"), cl = limits(c, "l_elbow_0");
+  BOOST_TEST(ar[0] == e.lower);
+  BOOST_TEST(ar[1] == e.upper);
+  BOOST_TEST(al[0] == -e.upper);
+  BOOST_TEST(al[1] == -e.lower);
+  BOOST_TEST(cr[0] == -e.upper);  // C's axis is reversed: it flexes the other way round
+  BOOST_TEST(cr[1] == -e.lower);
+  BOOST_TEST(cl[0] == e.lower);
+  BOOST_TEST(cl[1] == e.upper);
+  BOOST_TEST((limits(a, "r_shoulder_0") == std::array<double, 2>{-default_joint_range(), default_joint_range()}));
+  // Without apply_joint_ranges a decoded design keeps ±150° (the paper's protocol).
+  const DecodedDesign plain = decode_screw(half_vector(encode_screw(robots[0])));
+  BOOST_TEST((limits(plain, "r_elbow_0") == std::array<double, 2>{-default_joint_range(), default_joint_range()}));
+}
+
+// The committed data/joint_ranges.csv is the table of the curated robots, byte for byte.
+BOOST_AUTO_TEST_CASE(table_of_the_curated_robots_is_the_committed_file) {
+  if (real_robots().empty()) {
+    BOOST_TEST_MESSAGE("skipped: no shared robots folder (" << LEGO_SHARED_DATA_DIR << "/robots) or no data/curation/*.xml");
+    return;
+  }
+  const fs::path file = fs::path(LEGO_SOURCE_DIR) / "data" / "joint_ranges.csv";
+  const JointRanges t = joint_ranges(real_robots());
+  BOOST_TEST(joint_ranges_csv(t) == read_text(file));
+  const JointRanges read = load_joint_ranges(file.string());
+  int filled = 0;
+  for (int h = 0; h < half_slots; ++h) {
+    const SlotRange &a = t.slots[std::size_t(h)], &b = read.slots[std::size_t(h)];
+    BOOST_TEST(a.robots == b.robots);
+    BOOST_TEST(std::abs(a.lower - b.lower) < 1e-15);
+    BOOST_TEST(std::abs(a.upper - b.upper) < 1e-15);
+    BOOST_TEST((a.axis - b.axis).norm() < 1e-15);
+    // The A-pose (θ = 0) is feasible in every slot: retargeting starts there.
+    BOOST_TEST(a.lower <= 0.0);
+    BOOST_TEST(a.upper >= 0.0);
+    filled += a.robots > 0;
+  }
+  BOOST_TEST(filled == half_slots);  // every slot is held by some limited joint of the dataset
+  // The elbow, sense aligned: flexion one way (≈ 130°), a little hyperextension the other.
+  BOOST_TEST(t.slots[elbow_half].lower < deg2rad(-120.0));
+  BOOST_TEST(t.slots[elbow_half].upper < deg2rad(20.0));
+}
+
+// The real check of the mirror: with ranges applied, the right arm at its range bounds and the left
+// arm at the mirrored angles is feasible on both sides and is the exact mirror image in FK.
+void check_mirrored_bounds(const ScrewVector& x, const JointRanges& t, Rng& rng, double& worst) {
+  DecodedDesign d = decode_screw(x);
+  apply_joint_ranges(d, t);
+  constexpr int shift = half_slots - half_offset(Group::girdle);
+  Eigen::VectorXd theta = Eigen::VectorXd::Zero(d.model.num_joints());
+  for (int s = full_offset(Group::girdle, Side::right); s < full_slots; ++s) {
+    const int r = d.joint_of_slot[s], l = d.joint_of_slot[s - shift];
+    if (r < 0) continue;
+    const kinematics::Joint &R = d.model.joint(r), &L = d.model.joint(l);
+    BOOST_TEST(L.lower == -R.upper);
+    BOOST_TEST(L.upper == -R.lower);
+    theta[r] = rng.uniform() < 0.5 ? R.lower : R.upper;
+    theta[l] = mirror_angle(theta[r]);
+    BOOST_TEST(R.within_limits(theta[r]));
+    BOOST_TEST(L.within_limits(theta[l]));
+  }
+  kinematics::Data data(d.model);
+  kinematics::fk(d.model, data, theta);
+  for (int s = full_offset(Group::girdle, Side::right); s < full_slots; ++s) {
+    const int r = d.joint_of_slot[s], l = d.joint_of_slot[s - shift];
+    if (r < 0) continue;
+    worst = std::max(worst, (data.anchor.col(l) - mirror_point(data.anchor.col(r))).norm());
+    worst = std::max(worst, (data.axis.col(l) - mirror_point(data.axis.col(r))).norm());
+  }
+  for (Group g : {Group::shoulder, Group::elbow, Group::wrist}) {
+    const std::string name(group_name(g));
+    worst = std::max(worst, (frame_at(d, data, "l_" + name) - mirror_point(frame_at(d, data, "r_" + name))).norm());
+  }
+}
+
+BOOST_AUTO_TEST_CASE(left_arm_at_mirrored_bounds_is_the_mirror_image) {
+  Rng rng(303);
+  // Asymmetric ranges about random reference axes, so that both senses of every axis occur.
+  JointRanges t;
+  for (SlotRange& r : t.slots) r = {-rng.uniform(0.1, 2.5), rng.uniform(0.1, 2.5), random_unit(rng), 1};
+  double worst = 0;
+  for (int i = 0; i < 40; ++i) check_mirrored_bounds(half_vector(encode_screw(synthetic_robot(random_spec(rng), rng))), t, rng, worst);
+  BOOST_TEST_MESSAGE("left arm at the mirrored range bounds against the mirrored right arm, 40 synthetic designs: " << worst);
+  BOOST_TEST(worst < 1e-12);
+  if (real_robots().empty()) return;
+  const JointRanges real = joint_ranges(real_robots());
+  worst = 0;
+  for (const CuratedRobot& r : real_robots()) check_mirrored_bounds(half_vector(encode_screw(r)), real, rng, worst);
+  BOOST_TEST_MESSAGE("the same on the curated robots with the dataset's ranges: " << worst);
+  BOOST_TEST(worst < 1e-12);
+}
+
+// Malformed files are refused with the file and the line of the fault.
+BOOST_AUTO_TEST_CASE(reader_rejects_malformed_files_with_file_and_line) {
+  JointRanges t;
+  t.slots[3] = {-0.5, 1.25, Vector3d(0, 0.6, 0.8), 4};
+  const std::string good = joint_ranges_csv(t);
+  // Round trip: the text reads back to the table.
+  const JointRanges back = parse_joint_ranges(good, "good.csv");
+  for (int h = 0; h < half_slots; ++h) {
+    BOOST_TEST(back.slots[std::size_t(h)].robots == t.slots[std::size_t(h)].robots);
+    BOOST_TEST(std::abs(back.slots[std::size_t(h)].lower - t.slots[std::size_t(h)].lower) < 1e-15);
+    BOOST_TEST(std::abs(back.slots[std::size_t(h)].upper - t.slots[std::size_t(h)].upper) < 1e-15);
+    BOOST_TEST((back.slots[std::size_t(h)].axis - t.slots[std::size_t(h)].axis).norm() < 1e-15);
+  }
+  std::vector<std::string> lines;
+  for (std::istringstream in(good); ;) {
+    std::string l;
+    if (!std::getline(in, l)) break;
+    lines.push_back(l);
+  }
+  BOOST_REQUIRE(lines.size() == 2 + half_slots);  // comment, header, 20 rows
+  struct Bad { std::size_t line; std::string text; const char* says; };
+  const std::vector<Bad> bad = {
+      {2, "slot,robots,lower,upper,axis_x,axis_y,axis_z", "header"},
+      {6, "torso_4,4,-28.6,71.6,0,0.6,0.8", "expected slot 'torso_3'"},  // torso_3's row names another slot
+      {6, "torso_4,0,-150,150,0,0", "7 fields"},
+      {7, "torso_4,0,150,-150,0,0,0", "lower_deg <= upper_deg"},
+      {8, "torso_5,0,-150,abc,0,0,0", "upper_deg"},
+      {9, "neck_0,-1,-150,150,0,0,0", "robots"},
+      {10, "neck_1,2.5,-150,150,0,0,0", "robots"},
+      {11, "neck_2,1,-150,150,0,0.5,0", "unit"},
+      {12, "neck_3,1,-150,nan,0,0,0", "finite"},
+  };
+  const fs::path dir = fs::temp_directory_path() / "lego_test_joint_ranges";
+  fs::create_directories(dir);
+  auto expect_error = [&](const std::string& text, std::size_t line, const std::string& says) {
+    const fs::path file = dir / "bad.csv";
+    std::ofstream(file, std::ios::binary) << text;
+    try {
+      load_joint_ranges(file.string());
+      BOOST_ERROR("accepted a malformed file (expected '" << says << "' at line " << line << ")");
+    } catch (const ParseError& e) {
+      BOOST_TEST(e.file() == file.string());
+      BOOST_TEST(e.line() == line, "line " << e.line() << " for '" << says << "': " << e.what());
+      BOOST_TEST(e.message().find(says) != std::string::npos, e.what());
+    }
+  };
+  auto join = [](const std::vector<std::string>& ls) {
+    std::string out;
+    for (const std::string& l : ls) out += l + "\n";
+    return out;
+  };
+  for (const Bad& b : bad) {
+    std::vector<std::string> ls = lines;
+    ls[b.line - 1] = b.text;
+    expect_error(join(ls), b.line, b.says);
+  }
+  std::vector<std::string> missing(lines.begin(), lines.end() - 1), extra = lines;
+  extra.push_back(lines.back());
+  expect_error(join(missing), missing.size(), "expected 20 slots, got 19");
+  expect_error(join(extra), extra.size(), "end of the table");
+  expect_error("# only a comment\n", 1, "header");
+  try {
+    load_joint_ranges((dir / "absent.csv").string());
+    BOOST_ERROR("read a file that does not exist");
+  } catch (const ParseError& e) {
+    BOOST_TEST(e.file() == (dir / "absent.csv").string());
+  }
+  fs::remove_all(dir);
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+}  // namespace ranges_cases
+
+// ---------------------------------------------------------------------------------------------
+// design/projection.hpp: snapping axes, merging anchors.
+namespace projection_cases {
+
+// The unit axis at `angle` from ±principal direction k, tilted towards a random perpendicular.
+Vector3d tilted(Rng& rng, int k, double sign, double angle) {
+  const Vector3d e = sign * Vector3d::Unit(k);
+  const Vector3d p = random_unit(rng).cross(e).normalized();
+  return std::cos(angle) * e + std::sin(angle) * p;
+}
+
+// A random design with exactly principal, near (< tolerance), far (> tolerance) and inactive axes.
+enum class Kind { principal, near, far, inactive };
+ScrewVector random_design(Rng& rng, std::array<Kind, half_slots>& kinds) {
+  ScrewVector x;
+  for (int h = 0; h < half_slots; ++h) {
+    kinds[std::size_t(h)] = Kind(rng.below(4));
+    const int k = int(rng.below(3));
+    const double sign = rng.uniform() < 0.5 ? -1 : 1;
+    Vector3d w;
+    switch (kinds[std::size_t(h)]) {
+      case Kind::principal: w = sign * Vector3d::Unit(k); break;
+      case Kind::near: w = rng.uniform(0.5, 2) * tilted(rng, k, sign, deg2rad(rng.uniform(0.01, 9.9))); break;
+      case Kind::far: w = rng.uniform(0.5, 2) * tilted(rng, k, sign, deg2rad(rng.uniform(10.1, 44.0))); break;
+      case Kind::inactive: w = rng.uniform(0, 0.49) * tilted(rng, k, sign, deg2rad(rng.uniform(0, 5))); break;
+    }
+    x.segment<3>(6 * h) = w;
+    x.segment<3>(6 * h + 3) = jitter(rng, 1.0);  // anchors far apart: merging is tested below
+  }
+  return x;
+}
+
+BOOST_AUTO_TEST_SUITE(projection)
+
+BOOST_AUTO_TEST_CASE(axes_within_the_tolerance_snap_exactly_and_others_stay) {
+  Rng rng(401);
+  for (int trial = 0; trial < 200; ++trial) {
+    std::array<Kind, half_slots> kinds;
+    const ScrewVector x = random_design(rng, kinds);
+    ProjectionOptions o;
+    o.anchor_tolerance = 0;  // axes only
+    const ProjectedDesign p = project_design(x, o);
+    int near = 0;
+    for (int h = 0; h < half_slots; ++h) {
+      const Vector3d w = x.segment<3>(6 * h), v = p.x.segment<3>(6 * h);
+      BOOST_TEST((p.x.segment<3>(6 * h + 3) == x.segment<3>(6 * h + 3)));
+      switch (kinds[std::size_t(h)]) {
+        case Kind::principal:
+        case Kind::near: {
+          int k = 0;
+          w.cwiseAbs().maxCoeff(&k);
+          Vector3d e = Vector3d::Zero();
+          e[k] = w[k] > 0 ? 1 : -1;
+          BOOST_TEST((v == e), "slot " << h << ": " << v.transpose() << " is not " << e.transpose());
+          near += kinds[std::size_t(h)] == Kind::near;
+          break;
+        }
+        case Kind::far:
+        case Kind::inactive: BOOST_TEST((v == w), "slot " << h << " moved"); break;
+      }
+    }
+    BOOST_TEST(p.snapped == near);
+    BOOST_TEST(p.merged == 0);
+    BOOST_TEST(screw_n_tot(p.x) == screw_n_tot(x));  // activity, hence N_tot, is unchanged
+  }
+}
+
+BOOST_AUTO_TEST_CASE(close_anchors_of_one_group_merge_to_their_mean) {
+  ScrewVector x = ScrewVector::Zero();
+  auto set = [&](int h, const Vector3d& w, const Vector3d& q) {
+    x.segment<3>(6 * h) = w;
+    x.segment<3>(6 * h + 3) = q;
+  };
+  const int sh = half_offset(Group::shoulder), wr = half_offset(Group::wrist), ua = half_offset(Group::upper_arm);
+  const Vector3d p(0.1, -0.9, 0.4), d = Vector3d(1, 2, -2) / 3;
+  // Shoulder: 0 and 1 are 0.02 apart, 2 is far: 0 and 1 merge, 2 stays.
+  set(sh, Vector3d::UnitY(), p);
+  set(sh + 1, Vector3d::UnitX(), p + 0.02 * d);
+  set(sh + 2, Vector3d::UnitZ(), p + 0.3 * d);
+  // The upper arm's anchor is 0.01 from shoulder 2, but in another group: it stays.
+  set(ua, Vector3d::UnitZ(), p + 0.31 * d);
+  // Wrist: a chain 0.03 + 0.03 apart; once 0 and 1 merge, their mean is 0.045 from 2: all three merge.
+  const Vector3d w0 = p + Vector3d(0, 0, -0.8);
+  set(wr, Vector3d::UnitX(), w0);
+  set(wr + 1, Vector3d::UnitY(), w0 + 0.03 * d);
+  set(wr + 2, Vector3d::UnitZ(), w0 + 0.0601 * d);
+  // Torso: slots 0 and 2 active, 1 inactive between them (dropped by the decoder, so 0 and 2 are
+  // neighbours): 0 and 2 merge, the inactive anchor stays.
+  set(0, Vector3d::UnitZ(), Vector3d(0, 0, 0.2));
+  set(1, Vector3d(0.1, 0, 0), Vector3d(0, 0, 0.21));
+  set(2, Vector3d::UnitY(), Vector3d(0.01, 0, 0.22));
+  const ProjectedDesign p1 = project_design(x);
+  auto q = [&](int h) { return Vector3d(p1.x.segment<3>(6 * h + 3)); };
+  auto q0 = [&](int h) { return Vector3d(x.segment<3>(6 * h + 3)); };
+  BOOST_TEST((q(sh) == q(sh + 1)));
+  BOOST_TEST((q(sh) - (q0(sh) + q0(sh + 1)) / 2).norm() < 1e-15);
+  BOOST_TEST((q(sh + 2) == q0(sh + 2)));
+  BOOST_TEST((q(ua) == q0(ua)));
+  BOOST_TEST((q(wr) == q(wr + 1)));
+  BOOST_TEST((q(wr + 1) == q(wr + 2)));
+  BOOST_TEST((q(wr) - (q0(wr) + q0(wr + 1) + q0(wr + 2)) / 3).norm() < 1e-15);
+  BOOST_TEST((q(0) == q(2)));
+  BOOST_TEST((q(1) == q0(1)));
+  BOOST_TEST(p1.merged == 2 + 3 + 2);
+  BOOST_TEST(p1.snapped == 0);
+  // Every group keeps its point of interest (the mean of all its slots' anchors).
+  for (int g = 0; g < num_group_kinds; ++g) {
+    Vector3d before = Vector3d::Zero(), after = Vector3d::Zero();
+    for (int h = half_offset(Group(g)); h < half_offset(Group(g)) + slot_count(Group(g)); ++h) before += q0(h), after += q(h);
+    BOOST_TEST((before - after).norm() < 1e-14);
+  }
+  // The decoded JOI do not move.
+  const DecodedDesign a = decode_screw(x), b = decode_screw(p1.x);
+  for (int f = 0; f < a.model.num_frames(); ++f) BOOST_TEST((a.model.frame(f).pose.p - b.model.frame(f).pose.p).norm() < 1e-14);
+}
+
+BOOST_AUTO_TEST_CASE(projection_is_idempotent) {
+  Rng rng(403);
+  int snapped = 0, merged = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    std::array<Kind, half_slots> kinds;
+    ScrewVector x = trial % 2 ? random_design(rng, kinds) : ScrewVector(half_vector(encode_screw(synthetic_robot(random_spec(rng), rng))));
+    // Crowd the anchors so that merges, and chains of merges, happen.
+    for (int h = 0; h < half_slots; ++h) x.segment<3>(6 * h + 3) = x.segment<3>(6 * h + 3) * 0.1 + jitter(rng, 0.03);
+    const ProjectedDesign once = project_design(x), twice = project_design(once.x);
+    BOOST_TEST((twice.x == once.x));
+    BOOST_TEST(twice.snapped == 0);
+    BOOST_TEST(twice.merged == 0);
+    snapped += once.snapped, merged += once.merged;
+  }
+  BOOST_TEST_MESSAGE("300 random designs: " << snapped << " axes snapped, " << merged << " anchors merged, all fixed points");
+  BOOST_TEST(snapped > 0);
+  BOOST_TEST(merged > 0);
+}
+
+BOOST_AUTO_TEST_CASE(an_already_projected_design_is_unchanged) {
+  ScrewVector x = ScrewVector::Zero();
+  BOOST_TEST((project_design(x).x == x));  // no joints at all
+  Rng rng(404);
+  for (int h = 0; h < half_slots; ++h) {
+    Vector3d w = Vector3d::Zero();
+    w[int(rng.below(3))] = rng.uniform() < 0.5 ? -1 : 1;
+    x.segment<3>(6 * h) = w;
+    x.segment<3>(6 * h + 3) = Vector3d(0.1 * h, -0.2 * h, 0.05);  // neighbours ≥ 0.22 apart
+  }
+  const ProjectedDesign p = project_design(x);
+  BOOST_TEST((p.x == x));
+  BOOST_TEST(p.snapped == 0);
+  BOOST_TEST(p.merged == 0);
+  // Bad input is an InvalidArgument.
+  ProjectionOptions wide;
+  wide.axis_tolerance = deg2rad(45.0);
+  BOOST_CHECK_THROW(project_design(x, wide), InvalidArgument);
+  ProjectionOptions negative;
+  negative.anchor_tolerance = -1;
+  BOOST_CHECK_THROW(project_design(x, negative), InvalidArgument);
+  ScrewVector nan = x;
+  nan[7] = std::nan("");
+  BOOST_CHECK_THROW(project_design(nan), InvalidArgument);
+  BOOST_CHECK_THROW(project_design(Eigen::VectorXd::Zero(119)), InvalidArgument);
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+}  // namespace projection_cases
+
+// Every template of the two headers compiles for float.
+template struct lego::design::JointRangesTpl<float>;
+template lego::design::JointRangesTpl<float> lego::design::joint_ranges(const std::vector<lego::design::CuratedRobotTpl<float>>&);
+template void lego::design::apply_joint_ranges(lego::design::DecodedDesignTpl<float>&, const lego::design::JointRangesTpl<float>&);
+template std::string lego::design::joint_ranges_csv(const lego::design::JointRangesTpl<float>&);
+template lego::design::JointRangesTpl<float> lego::design::parse_joint_ranges<float>(std::string_view, const std::string&);
+template lego::design::ProjectedDesignTpl<float> lego::design::project_design(
+    const Eigen::MatrixBase<lego::design::ScrewVectorTpl<float>>&, const lego::design::ProjectionOptionsTpl<float>&);

@@ -153,19 +153,19 @@ BOOST_AUTO_TEST_CASE(viewer_page_carries_every_frame_and_fetches_nothing) {
   BOOST_TEST(count(R, ',') == std::size_t(F * 3 * (model.num_joints() + 6) - 1));
   BOOST_TEST(block("PA=[", "], C=").size() > 0u);
   BOOST_TEST(block("C=[", "], RS=").empty());
-  // Overlay: base-to-neck (the human's mean shoulder midpoint over the model's); capsules 8 mm at 124 mm.
+  // Overlay: base-to-neck (the human's mean shoulder midpoint over the model's); capsules the link volumes'.
   double neck = 0;
   for (int f = 0; f < F; ++f) neck += std::hypot(0.05 * f, 0.5) / F;
   BOOST_TEST(page.find("RS=" + report::detail::page_number(neck / 0.4) + ",") != std::string::npos);
-  BOOST_TEST(page.find("RR=" + report::detail::page_number(0.008 * 0.4 / 0.124) + ",") != std::string::npos);
+  BOOST_TEST(page.find("RR=" + report::detail::page_number(0.08 * 0.4) + ",") != std::string::npos);
   BOOST_TEST(page.find("NJ=" + std::to_string(model.num_joints()) + ";") != std::string::npos);
 
   report::ViewerOptions options;
   options.collision_frames = {0, 1, 0, 1, 1};
-  options.metres_per_unit = 0.5;  // the robot files' scale: 8 mm capsules are 0.016 model units
+  options.volumes.radius_fraction = 0.05;
   const std::string marked = report::viewer_html(model, human, r, "x", options);
   BOOST_TEST(marked.find("C=[1,3,4], RS=") != std::string::npos);
-  BOOST_TEST(marked.find("RR=" + report::detail::page_number(0.008 / 0.5) + ",") != std::string::npos);
+  BOOST_TEST(marked.find("RR=" + report::detail::page_number(0.05 * 0.4) + ",") != std::string::npos);
 
   retarget::RetargetResult wrong = r;
   wrong.resize(model.num_joints(), F + 1);
@@ -173,8 +173,6 @@ BOOST_AUTO_TEST_CASE(viewer_page_carries_every_frame_and_fetches_nothing) {
   options.collision_frames.pop_back();
   BOOST_CHECK_THROW(report::viewer_html(model, human, r, "x", options), InvalidArgument);
   options.collision_frames.clear();
-  options.metres_per_unit = -1;
-  BOOST_CHECK_THROW(report::viewer_html(model, human, r, "x", options), InvalidArgument);
   wrong = r;
   wrong.targets(0, 2) = std::numeric_limits<double>::quiet_NaN();
   BOOST_CHECK_THROW(report::viewer_html(model, human, wrong, "x"), InvalidArgument);
@@ -227,8 +225,10 @@ BOOST_AUTO_TEST_CASE(table1_of_synthetic_runs) {
 // anchors and JOI positions, and MuJoCo's inertiafromgeom finds the written inertials. Then the rpy
 // helpers over float and double, and bad input.
 // Every member compiles for both scalars.
-template std::string lego::report::design_urdf<float>(const lego::kinematics::ModelTpl<float>&, const std::string&, float);
-template std::string lego::report::design_urdf<double>(const lego::kinematics::Model&, const std::string&, double);
+template std::string lego::report::design_urdf<float>(const lego::kinematics::ModelTpl<float>&, const std::string&, float,
+                                                       const lego::design::LinkVolumeOptionsTpl<float>&);
+template std::string lego::report::design_urdf<double>(const lego::kinematics::Model&, const std::string&, double,
+                                                        const lego::design::LinkVolumeOptions&);
 
 namespace urdf_cases {
 
@@ -861,3 +861,98 @@ BOOST_AUTO_TEST_CASE(bad_input_throws) {
 }
 
 }  // namespace urdf_cases
+
+// Self-collision with MuJoCo as the referee: decoded designs of the dataset retarget the embedded
+// motions (plain and collision-aware IK); every frame replayed on design_mjcf's file in MuJoCo
+// (mj_forward, contacts within a margin): the frames MuJoCo finds penetrating are exactly lego's, and
+// lego's minimum clearance equals MuJoCo's smallest contact distance to 1e-6 m wherever either sees a
+// pair within the margin; every contact is between capsules of a pair lego checks.
+namespace collision_cases {
+#ifdef LEGO_HAVE_MUJOCO
+struct Tally {
+  int frames = 0, penetrating = 0, compared = 0;
+  double worst = 0;
+};
+
+void referee(const design::DecodedDesign& d, const std::string& id, const retarget::HumanMotion& motion, bool avoid, Tally& tally) {
+  const double scale = report::base_to_neck_scale(d.model, 0.124);
+  const fs::path path = fs::temp_directory_path() / ("lego_test_collision_" + id + ".xml");
+  std::ofstream(path) << report::design_mjcf(d.model, id, scale);
+  char error[1000] = "";
+  mjModel* m = mj_loadXML(path.string().c_str(), nullptr, error, sizeof error);
+  BOOST_TEST_REQUIRE(m != nullptr, "mj_loadXML: " << error);
+  const double margin = 0.05;  // metres: well above the clearances compared
+  for (int g = 0; g < m->ngeom; ++g) m->geom_margin[g] = margin;
+  mjData* md = mj_makeData(m);
+
+  const geometry::CollisionModel cm = design::design_collision_model(d.model);
+  std::set<std::pair<std::string, std::string>> checked;
+  for (const auto& p : cm.pairs()) {
+    checked.insert({cm.capsules()[p[0]].name, cm.capsules()[p[1]].name});
+    checked.insert({cm.capsules()[p[1]].name, cm.capsules()[p[0]].name});
+  }
+  retarget::RetargetWorkspace ws(d.model, {}, cm);
+  retarget::RetargetOptions options;
+  options.collision.enabled = avoid;
+  retarget::RetargetResult r;
+  retarget::retarget(d.model, ws, motion, r, options);
+  std::vector<int> address(std::size_t(d.model.num_joints()));
+  for (int j = 0; j < d.model.num_joints(); ++j) {
+    const int id_j = mj_name2id(m, mjOBJ_JOINT, d.model.joint(j).name.c_str());
+    BOOST_TEST_REQUIRE(id_j >= 0);
+    address[std::size_t(j)] = m->jnt_qposadr[id_j];
+  }
+  for (int f = 0; f < r.num_frames(); ++f) {
+    for (int j = 0; j < d.model.num_joints(); ++j) md->qpos[address[std::size_t(j)]] = r.joints(j, f) - d.model.joint(j).reference;
+    mj_forward(m, md);
+    double closest = std::numeric_limits<double>::infinity();
+    for (int c = 0; c < md->ncon; ++c) {
+      const mjContact& k = md->contact[c];
+      closest = std::min(closest, double(k.dist));
+      const std::string a = mj_id2name(m, mjOBJ_GEOM, k.geom1) ? mj_id2name(m, mjOBJ_GEOM, k.geom1) : "?";
+      const std::string b = mj_id2name(m, mjOBJ_GEOM, k.geom2) ? mj_id2name(m, mjOBJ_GEOM, k.geom2) : "?";
+      BOOST_TEST(checked.count({a, b}) == 1u, id << " frame " << f << ": MuJoCo collides " << a << " with " << b << ", a pair lego does not check");
+    }
+    const double lego = scale * r.clearance[std::size_t(f)];
+    const bool lego_in = lego < 0, mujoco_in = closest < 0;
+    BOOST_TEST(lego_in == mujoco_in, id << " frame " << f << ": lego clearance " << lego << " m, MuJoCo " << closest << " m");
+    if (lego < margin - 1e-6 || md->ncon > 0) {
+      BOOST_TEST(std::abs(lego - closest) < 1e-6, id << " frame " << f << ": lego clearance " << lego << " m, MuJoCo " << closest << " m");
+      tally.worst = std::max(tally.worst, std::abs(lego - closest));
+      ++tally.compared;
+    }
+    tally.penetrating += int(lego_in);
+    ++tally.frames;
+  }
+  BOOST_TEST(r.collision_frames == int(std::count_if(r.clearance.begin(), r.clearance.end(), [](double c) { return c < 0; })));
+  mj_deleteData(md);
+  mj_deleteModel(m);
+  fs::remove(path);
+}
+#endif
+
+BOOST_AUTO_TEST_CASE(self_collision_agrees_with_mujoco) {
+#ifdef LEGO_HAVE_MUJOCO
+  const io::CsvTable t = dataset();
+  std::vector<retarget::HumanMotion> motions;
+  for (const char* id : {"141_16", "18_15", "79_02"})
+    motions.push_back(pipeline::load_motion_file(std::string(LEGO_SOURCE_DIR) + "/data/motions/" + id + "_joi.csv"));
+  Tally plain, aware;
+  for (Eigen::Index row = 0; row < t.values.rows(); row += 3) {
+    const design::DecodedDesign d = design::decode_screw(Eigen::VectorXd(t.values.row(row).transpose()));
+    for (std::size_t k = 0; k < motions.size(); ++k) {
+      referee(d, t.ids[std::size_t(row)] + "_" + std::to_string(k), motions[k], false, plain);
+      referee(d, t.ids[std::size_t(row)] + "_" + std::to_string(k) + "_aware", motions[k], true, aware);
+    }
+  }
+  BOOST_TEST_MESSAGE("self-collision vs MuJoCo: plain IK " << plain.penetrating << " of " << plain.frames << " frames in collision, "
+                     << plain.compared << " compared, worst " << plain.worst << " m; collision-aware IK " << aware.penetrating
+                     << " of " << aware.frames << ", " << aware.compared << " compared, worst " << aware.worst << " m");
+  BOOST_TEST(plain.penetrating > 0);           // the referee saw collisions to agree on
+  BOOST_TEST(aware.penetrating < plain.penetrating);  // and the collision-aware IK removes most of them
+  BOOST_TEST(plain.compared > 100);
+#else
+  BOOST_TEST_MESSAGE("MuJoCo not found: the self-collision referee is skipped");
+#endif
+}
+}  // namespace collision_cases

@@ -582,12 +582,12 @@ BOOST_AUTO_TEST_CASE(retarget_motion_humanoid_on_the_wave) {
   std::string last = text.substr(0, text.size() - 1);
   last = last.substr(last.find_last_of('\n') + 1);
   std::smatch m;
-  BOOST_REQUIRE(std::regex_match(last, m, std::regex(R"(PA-MPJPE_mm=([0-9.]+) MPJPE_mm=([0-9.]+) N_tot=20 frames=74)")));
+  BOOST_REQUIRE(std::regex_match(last, m, std::regex(R"(PA-MPJPE_mm=([0-9.]+) MPJPE_mm=([0-9.]+) N_tot=20 frames=74 collisions=[0-9]+ min_clearance_mm=-?[0-9.e+-]+)")));
   // Same PA-MPJPE as the library computes.
   pipeline::ObjectiveWorkspace ws;
   const auto J = pipeline::objective(testing::humanoid_upper_body(), 20, real_motions()[0], ws);
   BOOST_TEST(std::stod(m[1].str()) == J.motions[0].pa_mpjpe_mm, boost::test_tools::tolerance(1e-5));
-  for (const char* f : {"joints.csv", "joi_human.csv", "joi_robot.csv", "metrics.txt", "viewer.html"})
+  for (const char* f : {"joints.csv", "joi_human.csv", "joi_robot.csv", "metrics.txt", "viewer.html", "robot.xml", "qpos.csv", "collisions.csv"})
     BOOST_TEST(std::filesystem::file_size(out / f) > 100u, f);
   std::ifstream html(out / "viewer.html");
   std::stringstream ss;

@@ -41,7 +41,10 @@
 #include "lego/stats/rank_tests.hpp"
 #include "lego/stats/summary.hpp"
 
+#include "lego/geometry/capsule.hpp"
+#include "lego/geometry/collision_penalty.hpp"
 #include "lego/geometry/convex_hull.hpp"
+#include "lego/geometry/self_collision.hpp"
 
 #include "lego/io/bvh.hpp"
 #include "lego/io/bvh_fk.hpp"

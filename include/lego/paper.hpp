@@ -12,7 +12,10 @@
 #include "lego/design/curation.hpp"
 #include "lego/design/decode.hpp"
 #include "lego/design/dh_features.hpp"
+#include "lego/design/joint_ranges.hpp"
+#include "lego/design/link_volumes.hpp"
 #include "lego/design/mirror.hpp"
+#include "lego/design/projection.hpp"
 #include "lego/design/screw_features.hpp"
 #include "lego/design/taxonomy.hpp"
 

@@ -14,6 +14,8 @@
 #include <cstddef>
 #include <initializer_list>
 #include <iterator>
+#include <tuple>
+#include <utility>
 #include <type_traits>
 #include <vector>
 
@@ -72,6 +74,9 @@ struct IkCostTpl {
   Scalar cost = 0;       // Σ wᵢ |eᵢ|² / 2, eᵢ = targetᵢ − pᵢ
   Scalar max_error = 0;  // maxᵢ |eᵢ| (0 without targets)
 };
+
+// ik without an extra cost (see the penalty overload of ik).
+struct NoIkPenalty {};
 
 namespace detail {
 
@@ -139,11 +144,11 @@ IkCostTpl<S> ik_cost(const ModelTpl<S>& model, const DataTpl<S>& data, const Tar
 
 namespace detail {
 
-// H = Σ wᵢ Jᵢᵀ Jᵢ and g = Σ wᵢ Jᵢᵀ eᵢ at the configuration fk() last evaluated; g alone without
-// `hessian` (the status test after the last step).
-template <class S>
+// H = Σ wᵢ Jᵢᵀ Jᵢ and g = Σ wᵢ Jᵢᵀ eᵢ at the configuration fk() last evaluated, plus the penalty's
+// terms; g alone without `hessian` (the status test after the last step).
+template <class S, class Penalty = NoIkPenalty>
 void ik_normal_equations(const ModelTpl<S>& model, DataTpl<S>& data, const IkTargetTpl<S>* targets, std::size_t count,
-                         bool hessian = true) {
+                         bool hessian = true, Penalty* penalty = nullptr) {
   auto& w = data.scratch.ik;
   if (hessian) w.H.setZero();
   w.g.setZero();
@@ -162,6 +167,7 @@ void ik_normal_equations(const ModelTpl<S>& model, DataTpl<S>& data, const IkTar
         for (const int* b = a; b != last; ++b) w.H(*a, *b) += t.weight * w.J.col(*a).dot(w.J.col(*b));
     }
   }
+  if constexpr (!std::is_same_v<Penalty, NoIkPenalty>) penalty->accumulate(model, data, hessian ? &w.H : nullptr, w.g);
   // Paths list joints in increasing order (a parent before its children), so the sums landed in the
   // upper triangle; mirror it.
   if (hessian)
@@ -322,14 +328,13 @@ bool ik_blocked_by_limits(const ModelTpl<S>& model, const IkScratch<S>& w) {
 
 }  // namespace detail
 
-// Moves q (warm start, clamped into the limits first) towards the `count` targets from `targets` and
-// leaves the best iterate in q, with fk() evaluated there in data. Never produces a non-finite q.
-// Throws InvalidArgument if data was made for another model, q has the wrong size or a non-finite
-// entry, or a target has a bad frame index, a non-finite position or a non-finite or negative weight.
-template <class S, class D>
-IkResultTpl<S> ik(const ModelTpl<S>& model, DataTpl<S>& data, const IkTargetTpl<S>* targets, std::size_t count,
-                  const Eigen::MatrixBase<D>& q_inout, const IkOptionsTpl<S>& options = {}) {
+namespace detail {
+// ik with an optional penalty (see the overloads below).
+template <class S, class D, class Penalty>
+IkResultTpl<S> ik_solve(const ModelTpl<S>& model, DataTpl<S>& data, const IkTargetTpl<S>* targets, std::size_t count,
+                        const Eigen::MatrixBase<D>& q_inout, const IkOptionsTpl<S>& options, Penalty* penalty) {
   auto& q_out = const_cast<Eigen::MatrixBase<D>&>(q_inout);
+  constexpr bool penalised = !std::is_same_v<Penalty, NoIkPenalty>;
   detail::check_data(model, data, "ik");
   detail::check_configuration(model, q_out, "ik");
   detail::check_targets(model, targets, count, "ik");
@@ -340,15 +345,26 @@ IkResultTpl<S> ik(const ModelTpl<S>& model, DataTpl<S>& data, const IkTargetTpl<
     w.q[j] = J.limited ? std::clamp(S(q_out[j]), J.lower, J.upper) : S(q_out[j]);
   }
 
+  // The cost of the configuration fk() last evaluated: the targets' (and max error), plus the penalty.
+  auto evaluate = [&]() {
+    IkCostTpl<S> c = detail::ik_cost_unchecked(data, targets, count);
+    S extra(0);
+    if constexpr (penalised) {
+      extra = penalty->cost(model, data);
+      c.cost += extra;
+    }
+    return std::make_pair(c, extra);
+  };
   IkResultTpl<S> result;
   fk(model, data, w.q);
-  auto [cost, max_error] = detail::ik_cost_unchecked(data, targets, count);
+  auto [start, penalty_cost] = evaluate();
+  S cost = start.cost, max_error = start.max_error;
   S lambda2 = std::clamp(options.damping, options.min_damping, options.max_damping);
   bool need_equations = true;
   result.status = IkStatus::max_iterations;
   int it = 0;
-  for (; it < options.max_iterations && max_error > options.tolerance; ++it) {
-    if (need_equations) detail::ik_normal_equations(model, data, targets, count);
+  for (; it < options.max_iterations && (max_error > options.tolerance || penalty_cost > S(0)); ++it) {
+    if (need_equations) detail::ik_normal_equations(model, data, targets, count, true, penalty);
     if (!detail::ik_constrained_step(model, w, lambda2, options.max_active_set_passes)) {
       lambda2 = std::min(S(lambda2 * S(10)), options.max_damping);
       need_equations = false;
@@ -365,25 +381,26 @@ IkResultTpl<S> ik(const ModelTpl<S>& model, DataTpl<S>& data, const IkTargetTpl<
     // iteration; halves of a feasible step stay within the limits.
     w.q_trial = w.q + w.dq;
     fk(model, data, w.q_trial);
-    IkCostTpl<S> trial = detail::ik_cost_unchecked(data, targets, count);
+    auto [trial, trial_penalty] = evaluate();
     int halvings = 0;
     for (; !(trial.cost < cost) && halvings < options.backtracking_halvings && it + 1 < options.max_iterations; ++halvings) {
       ++it;
       w.dq *= S(0.5);
       w.q_trial = w.q + w.dq;
       fk(model, data, w.q_trial);
-      trial = detail::ik_cost_unchecked(data, targets, count);
+      std::tie(trial, trial_penalty) = evaluate();
     }
     if (trial.cost < cost) {
       const bool tiny = cost - trial.cost <= options.min_relative_improvement * cost;
       w.q = w.q_trial;
       cost = trial.cost;
       max_error = trial.max_error;
+      penalty_cost = trial_penalty;
       // A full step lowers the damping; a halved one means the step was too long: raise it a little.
       lambda2 = halvings == 0 ? std::max(S(lambda2 / S(3)), options.min_damping) : std::min(S(lambda2 * S(2)), options.max_damping);
       need_equations = true;
-      if (tiny && max_error > options.tolerance) {
-        detail::ik_normal_equations(model, data, targets, count, /*hessian=*/false);
+      if (tiny && (max_error > options.tolerance || penalty_cost > S(0))) {
+        detail::ik_normal_equations(model, data, targets, count, /*hessian=*/false, penalty);
         result.status = detail::ik_blocked_by_limits(model, w) ? IkStatus::stalled_at_limits : IkStatus::unreachable;
         ++it;
         break;
@@ -398,13 +415,39 @@ IkResultTpl<S> ik(const ModelTpl<S>& model, DataTpl<S>& data, const IkTargetTpl<
       }
     }
   }
-  if (max_error <= options.tolerance) result.status = IkStatus::converged;
+  if (max_error <= options.tolerance && !(penalty_cost > S(0))) result.status = IkStatus::converged;
   q_out = w.q.template cast<typename D::Scalar>();
   fk(model, data, w.q);
+  if constexpr (penalised) penalty->cost(model, data);  // leave the penalty's state at the result too
   result.iterations = it;
   result.max_error = max_error;
   result.cost = cost;
   return result;
+}
+}  // namespace detail
+
+// Moves q (warm start, clamped into the limits first) towards the `count` targets from `targets` and
+// leaves the best iterate in q, with fk() evaluated there in data. Never produces a non-finite q.
+// Throws InvalidArgument if data was made for another model, q has the wrong size or a non-finite
+// entry, or a target has a bad frame index, a non-finite position or a non-finite or negative weight.
+template <class S, class D>
+IkResultTpl<S> ik(const ModelTpl<S>& model, DataTpl<S>& data, const IkTargetTpl<S>* targets, std::size_t count,
+                  const Eigen::MatrixBase<D>& q_inout, const IkOptionsTpl<S>& options = {}) {
+  return detail::ik_solve(model, data, targets, count, q_inout, options, static_cast<NoIkPenalty*>(nullptr));
+}
+
+// ik with an extra cost P(q) = ½ Σₖ wₖ rₖ(q)² added to the targets' (a soft constraint: e.g. the
+// self-collision margin of geometry/collision_penalty.hpp). Penalty must provide
+//   S cost(const ModelTpl<S>&, const DataTpl<S>&)   P at the configuration fk() last evaluated;
+//   void accumulate(const ModelTpl<S>&, const DataTpl<S>&, MatrixX<S>* H, VectorX<S>& g)
+//       adds Σ wₖ ∇rₖ ∇rₖᵀ to the upper triangle of H (when H is not null) and −Σ wₖ rₖ ∇rₖ to g, at
+//       the configuration of the last cost() call.
+// The search goes on while P > 0 even with every target reached; `converged` also needs P = 0, and
+// IkResult::cost includes P. The penalty is left evaluated at the returned q.
+template <class S, class D, class Penalty, std::enable_if_t<!std::is_same_v<Penalty, IkOptionsTpl<S>>, int> = 0>
+IkResultTpl<S> ik(const ModelTpl<S>& model, DataTpl<S>& data, const IkTargetTpl<S>* targets, std::size_t count,
+                  const Eigen::MatrixBase<D>& q_inout, const IkOptionsTpl<S>& options, Penalty& penalty) {
+  return detail::ik_solve(model, data, targets, count, q_inout, options, &penalty);
 }
 
 // ik over a contiguous range of targets: std::vector, std::array, a C array (anything whose

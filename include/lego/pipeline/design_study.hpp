@@ -171,7 +171,8 @@ DesignStudyTpl<S> design_study(const LatentModelsTpl<S>& models, const std::vect
       const Candidate& c = cands[std::size_t(t / M)];
       TaskScoreTpl<S> out;
       try {
-        const auto d = method_design(models, m, batches[std::size_t(c.run)].col(c.column));
+        auto d = method_design(models, m, batches[std::size_t(c.run)].col(c.column));
+        prepare_design(d, per_motion);
         ObjectiveValueTpl<S> J =
             detail::objective(d.model, d.n_tot, &motions[std::size_t(t % M)], 1, ws[std::size_t(worker)], per_motion);
         out.score = J.motions.front();

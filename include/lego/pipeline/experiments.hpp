@@ -126,7 +126,8 @@ ObjectiveValueTpl<S> evaluate_method(const LatentModelsTpl<S>& models, Method m,
   if (m == Method::baseline) return objective(z, set.motions, ws, options);
   ObjectiveValueTpl<S> J;
   try {
-    const auto d = method_design(models, m, z);
+    auto d = method_design(models, m, z);
+    prepare_design(d, options);
     J = objective(d.model, d.n_tot, set.motions, ws, options);
   } catch (const Error& e) {
     J = {};

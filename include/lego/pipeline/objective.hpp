@@ -1,6 +1,10 @@
 #pragma once
 // The design objective (paper §IV-E): J = PA-MPJPE(human JOI, robot JOI) [mm] + λ_joint · N_tot,
 // λ_joint = 3.5; over a motion set, the sum of the motions' PA-MPJPE terms plus one joint penalty.
+// With feasibility on (ObjectiveOptions::collisions), every design is dressed in its link volumes
+// (design/link_volumes.hpp), each frame's self-collision is checked, and J gains λ_c · C with C the
+// percentage of frames in collision (summed over the motions like PA-MPJPE); λ_c = 0 and collisions
+// off is the paper's J.
 //
 // PA-MPJPE is taken over the 6 JOI (shoulders, elbows, wrists). The base and the neck are left out:
 // the base is the origin of both the human (pelvis frame) and the robot, so it only adds a point the
@@ -18,6 +22,8 @@
 
 #include "lego/core/error.hpp"
 #include "lego/design/decode.hpp"
+#include "lego/design/joint_ranges.hpp"
+#include "lego/design/link_volumes.hpp"
 #include "lego/kinematics/model.hpp"
 #include "lego/metrics/mpjpe.hpp"
 #include "lego/retarget/human.hpp"
@@ -31,6 +37,14 @@ struct ObjectiveOptionsTpl {
   // Per motion of a set, the weight of its PA-MPJPE in J (a user's motions: one task may matter more
   // than another); empty = 1 for each, the paper's sum.
   std::vector<Scalar> weights;
+  // Self-collision: check every frame against the design's link volumes (retarget.collision turns on
+  // the collision-aware IK, which needs this), and add λ_c (mm per percent of frames in collision).
+  bool collisions = false;
+  design::LinkVolumeOptionsTpl<Scalar> volumes;
+  Scalar lambda_collision = Scalar(0);
+  // The dataset's joint ranges (design/joint_ranges.hpp) instead of ±150° for every design decoded
+  // on the way to J (objective of a design vector, evaluate_method, design studies: prepare_design).
+  std::optional<design::JointRangesTpl<Scalar>> ranges;
   retarget::RetargetOptionsTpl<Scalar> retarget;
 };
 using ObjectiveOptions = ObjectiveOptionsTpl<double>;
@@ -42,6 +56,13 @@ struct MotionScoreTpl {
   Scalar mpjpe_mm = ScalarTraits<Scalar>::infinity();
   int frames = 0;
   retarget::IkSummaryTpl<Scalar> ik;
+  // With ObjectiveOptions::collisions: frames with a colliding pair, and the smallest clearance as a
+  // fraction of the design's base-to-neck length (+∞ without pairs).
+  int collision_frames = 0;
+  Scalar min_clearance = ScalarTraits<Scalar>::infinity();
+
+  // The percentage of frames in collision (the objective's C of this motion).
+  Scalar collision_percent() const { return frames > 0 ? Scalar(100) * Scalar(collision_frames) / Scalar(frames) : Scalar(0); }
 };
 using MotionScore = MotionScoreTpl<double>;
 
@@ -50,6 +71,7 @@ template <class Scalar>
 struct ObjectiveValueTpl {
   Scalar value = ScalarTraits<Scalar>::infinity();
   Scalar pa_mpjpe_sum_mm = ScalarTraits<Scalar>::infinity();
+  Scalar collision_percent = 0;  // C: the motions' percentages of frames in collision, weighted and summed
   int n_tot = 0;
   std::vector<MotionScoreTpl<Scalar>> motions;  // in the order of the motion set
   std::string failure;                          // empty when value is finite
@@ -67,16 +89,27 @@ struct ObjectiveWorkspaceTpl {
 };
 using ObjectiveWorkspace = ObjectiveWorkspaceTpl<double>;
 
+// A decoded design as `options` score it: with the dataset's joint ranges when options.ranges is set.
+template <class S>
+void prepare_design(design::DecodedDesignTpl<S>& d, const ObjectiveOptionsTpl<S>& options) {
+  if (options.ranges) design::apply_joint_ranges(d, *options.ranges);
+}
+
 namespace detail {
 // J from its motions' scores (J.motions, J.n_tot set, J.failure empty): the weighted PA-MPJPE sum,
 // motion by motion in order, plus λ_joint · n_tot; +∞ with a reason when it is not finite.
 template <class S>
 void finish_objective(ObjectiveValueTpl<S>& J, const ObjectiveOptionsTpl<S>& options) {
-  S sum(0);
-  for (std::size_t m = 0; m < J.motions.size(); ++m)
-    sum += (options.weights.empty() ? S(1) : options.weights[m]) * J.motions[m].pa_mpjpe_mm;
+  S sum(0), collisions(0);
+  for (std::size_t m = 0; m < J.motions.size(); ++m) {
+    const S w = options.weights.empty() ? S(1) : options.weights[m];
+    sum += w * J.motions[m].pa_mpjpe_mm;
+    collisions += w * J.motions[m].collision_percent();
+  }
   J.pa_mpjpe_sum_mm = sum;
-  const S value = sum + options.lambda_joint * S(J.n_tot);
+  J.collision_percent = collisions;
+  S value = sum + options.lambda_joint * S(J.n_tot);
+  if (options.lambda_collision != S(0)) value += options.lambda_collision * collisions;  // exactly the paper's J at 0
   if (!std::isfinite(value)) {
     J.failure = "non-finite objective";
     return;
@@ -89,6 +122,9 @@ template <class S>
 void check_objective_options(const ObjectiveOptionsTpl<S>& options, std::size_t count) {
   require(count > 0, "objective: empty motion set");
   require(std::isfinite(options.lambda_joint), "objective: lambda_joint must be finite");
+  require(std::isfinite(options.lambda_collision) && options.lambda_collision >= S(0), "objective: lambda_collision must be finite and >= 0");
+  require(options.collisions || (!options.retarget.collision.enabled && options.lambda_collision == S(0)),
+          "objective: collision avoidance and lambda_collision need collisions on");
   require(options.weights.empty() || options.weights.size() == count, "objective: one weight per motion expected");
   for (S w : options.weights) require(w >= S(0) && std::isfinite(w), "objective: motion weights must be finite and >= 0");
 }
@@ -100,7 +136,10 @@ ObjectiveValueTpl<S> objective(const kinematics::ModelTpl<S>& model, int n_tot, 
   check_objective_options(options, count);
   require(n_tot >= 0, "objective: n_tot must be >= 0");
   ws.retarget.reset();
-  ws.retarget.emplace(model);
+  if (options.collisions)
+    ws.retarget.emplace(model, VectorX<S>(), design::design_collision_model(model, options.volumes));
+  else
+    ws.retarget.emplace(model);
   if (ws.results.size() != count) ws.results.resize(count);
   ObjectiveValueTpl<S> J;
   J.n_tot = n_tot;
@@ -118,6 +157,10 @@ ObjectiveValueTpl<S> objective(const kinematics::ModelTpl<S>& model, int n_tot, 
     const metrics::PoseErrorTpl<S> e = metrics::pose_errors_mm(r.joi, motions[m].joi, retarget::num_joi);
     score.pa_mpjpe_mm = e.pa_mpjpe;
     score.mpjpe_mm = e.mpjpe;
+    if (options.collisions) {
+      score.collision_frames = r.collision_frames;
+      score.min_clearance = r.min_clearance() / design::base_to_neck_length(model);
+    }
   }
   finish_objective(J, options);
   return J;
@@ -150,7 +193,8 @@ ObjectiveValueTpl<S> objective(const Eigen::MatrixBase<D>& x, const std::vector<
                                ObjectiveWorkspaceTpl<S>& ws, const ObjectiveOptionsTpl<S>& options = {}) {
   ObjectiveValueTpl<S> J;
   try {
-    const auto d = design::decode_screw(x);
+    auto d = design::decode_screw(x);
+    prepare_design(d, options);
     J = objective(d.model, d.n_tot, motions, ws, options);
   } catch (const Error& e) {
     J = {};

@@ -1,10 +1,12 @@
 #pragma once
 // A decoded design as an MJCF that MuJoCo loads: one body per joint at its anchor (all bodies keep
-// the world orientation, so the hinge axis in the body frame is the world axis at the A-pose),
-// capsule links from each body to its children and to the JOI sites it carries, a small sphere per
-// body so every moving body has mass, hinge ranges from the model's limits. Lengths are scaled so the
-// base-to-neck distance (neck = midpoint of the shoulder JOI, docs/retargeting.md) is `base_to_neck`
-// metres: the paper's hardware section uses 124 mm.
+// the world orientation, so the hinge axis in the body frame is the world axis at the A-pose), hinge
+// ranges from the model's limits, and as collision geometry exactly the design's link volumes
+// (design/link_volumes.hpp: a capsule from each body to its children and to the JOI sites it
+// carries), with an <exclude> for every body pair they make touch at the A-pose, so MuJoCo checks the
+// pairs lego checks. A sphere per body gives every moving body mass and draws the joint; it does not
+// collide. Lengths are scaled so the base-to-neck distance (neck = midpoint of the shoulder JOI,
+// docs/retargeting.md) is `base_to_neck` metres: the paper's hardware section uses 124 mm.
 #include <cmath>
 #include <string>
 #include <vector>
@@ -12,8 +14,9 @@
 #include <Eigen/Core>
 
 #include "lego/core/error.hpp"
-#include "lego/kinematics/model.hpp"
 #include "lego/core/number.hpp"
+#include "lego/design/link_volumes.hpp"
+#include "lego/kinematics/model.hpp"
 
 namespace lego::report {
 
@@ -22,21 +25,11 @@ namespace lego::report {
 // model lacks them or its neck sits at the base.
 template <class S>
 S base_to_neck_scale(const kinematics::ModelTpl<S>& model, S base_to_neck) {
-  int l = -1, r = -1;
-  for (int f = 0; f < model.num_frames(); ++f) {
-    if (model.frames()[std::size_t(f)].name == "l_shoulder") l = f;
-    if (model.frames()[std::size_t(f)].name == "r_shoulder") r = f;
-  }
-  require(l >= 0 && r >= 0, "base_to_neck_scale: the model has no l_shoulder / r_shoulder frames");
-  const S d = (S(0.5) * (model.frames()[std::size_t(l)].pose.p + model.frames()[std::size_t(r)].pose.p)).norm();
-  require(d > S(1e-9) && std::isfinite(d), "base_to_neck_scale: the neck point coincides with the base");
-  return base_to_neck / d;
+  return base_to_neck / design::base_to_neck_length(model);
 }
 
-// The drawing of a design in its robot files (metres): capsule links, a sphere per body, JOI site
-// markers; segments shorter than design_min_link are not drawn. design_urdf uses the same.
-inline constexpr double design_link_radius = 0.008, design_ball_radius = 0.012, design_site_radius = 0.01,
-                        design_min_link = 1e-3;
+// The radius of the JOI site markers of a design's robot files (metres; design_urdf uses the same).
+inline constexpr double design_site_radius = 0.01;
 
 namespace detail {
 template <class S>
@@ -45,21 +38,42 @@ std::string mjcf_vec(const Vector3<S>& v) {
 }
 }  // namespace detail
 
-// The MJCF text of `model` (joints in tree order: every parent before its children) named `name`,
-// positions multiplied by `scale`. Throws InvalidArgument for a non-positive scale.
+// The joints in the order design_mjcf writes them (depth first from the base, children in index
+// order): MuJoCo's qpos order of the file.
 template <class S>
-std::string design_mjcf(const kinematics::ModelTpl<S>& model, const std::string& name, S scale) {
+std::vector<int> design_mjcf_joint_order(const kinematics::ModelTpl<S>& model) {
+  std::vector<int> order, stack;
+  for (int j = model.num_joints() - 1; j >= 0; --j)
+    if (model.joint(j).parent < 0) stack.push_back(j);
+  while (!stack.empty()) {
+    const int j = stack.back();
+    stack.pop_back();
+    order.push_back(j);
+    for (int c = model.num_joints() - 1; c > j; --c)
+      if (model.joint(c).parent == j) stack.push_back(c);
+  }
+  return order;
+}
+
+// The MJCF text of `model` (joints in tree order: every parent before its children) named `name`,
+// positions multiplied by `scale`, its collision geometry the link volumes of `volumes`. Throws
+// InvalidArgument for a non-positive scale.
+template <class S>
+std::string design_mjcf(const kinematics::ModelTpl<S>& model, const std::string& name, S scale,
+                        const design::LinkVolumeOptionsTpl<S>& volumes = {}) {
   require(scale > 0 && std::isfinite(scale), "design_mjcf: scale must be positive");
   const int n = model.num_joints();
   std::vector<std::vector<int>> children(std::size_t(n + 1));  // index 0 = base, j + 1 = joint j
-  std::vector<std::vector<int>> sites(std::size_t(n + 1));
+  std::vector<std::vector<int>> sites(std::size_t(n + 1)), capsules(std::size_t(n + 1));
   for (int j = 0; j < n; ++j) {
     const int p = model.joints()[std::size_t(j)].parent;
     require(p < j, "design_mjcf: joints must be in tree order");
     children[std::size_t(p + 1)].push_back(j);
   }
   for (int f = 0; f < model.num_frames(); ++f) sites[std::size_t(model.frames()[std::size_t(f)].joint + 1)].push_back(f);
-  const double radius = design_link_radius, ball = design_ball_radius, min_link = design_min_link;
+  const geometry::CollisionModelTpl<S> collision = design::design_collision_model(model, volumes);
+  for (int c = 0; c < collision.num_capsules(); ++c) capsules[std::size_t(collision.capsules()[std::size_t(c)].joint + 1)].push_back(c);
+  const double radius = double(scale * design::link_radius(model, volumes)), ball = 1.5 * radius;
   using V = Vector3<S>;
   auto origin = [&](int node) -> V { return node == 0 ? V(V::Zero()) : V(scale * model.joints()[std::size_t(node - 1)].anchor); };
   std::string out;
@@ -68,7 +82,8 @@ std::string design_mjcf(const kinematics::ModelTpl<S>& model, const std::string&
   out += "  <compiler angle=\"radian\" autolimits=\"true\"/>\n";
   out += "  <option gravity=\"0 0 0\"/>\n";
   out += "  <default>\n    <joint type=\"hinge\" damping=\"0.1\"/>\n    <geom type=\"capsule\" size=\"" +
-         format_number(radius) + "\" density=\"1000\" rgba=\"0.55 0.6 0.7 1\"/>\n    <site size=\"" + format_number(design_site_radius) + "\" rgba=\"1 0.3 0.2 1\"/>\n  </default>\n";
+         format_number(radius) + "\" density=\"1000\" rgba=\"0.55 0.6 0.7 1\"/>\n    <site size=\"" +
+         format_number(design_site_radius) + "\" rgba=\"1 0.3 0.2 1\"/>\n  </default>\n";
   out += "  <worldbody>\n";
   // Depth-first, explicit stack of (node, depth, closing).
   struct Item {
@@ -95,21 +110,30 @@ std::string design_mjcf(const kinematics::ModelTpl<S>& model, const std::string&
       if (J.limited) out += " range=\"" + format_number(double(J.lower)) + " " + format_number(double(J.upper)) + "\"";
       out += "/>\n";
     }
-    out += pad + "  <geom type=\"sphere\" size=\"" + format_number(ball) + "\"/>\n";
-    for (int c : children[std::size_t(it.node)]) {
-      const V to = origin(c + 1) - o;
-      if (to.norm() >= min_link) out += pad + "  <geom fromto=\"0 0 0 " + detail::mjcf_vec(to) + "\"/>\n";
+    out += pad + "  <geom type=\"sphere\" size=\"" + format_number(ball) + "\" contype=\"0\" conaffinity=\"0\" group=\"1\"/>\n";
+    for (int c : capsules[std::size_t(it.node)]) {
+      const auto& k = collision.capsules()[std::size_t(c)];
+      out += pad + "  <geom name=\"" + k.name + "\" fromto=\"" + detail::mjcf_vec(V(scale * k.capsule.a - o)) + " " +
+             detail::mjcf_vec(V(scale * k.capsule.b - o)) + "\"/>\n";
     }
     for (int f : sites[std::size_t(it.node)]) {
       const V to = scale * model.frames()[std::size_t(f)].pose.p - o;
       out += pad + "  <site name=\"" + model.frames()[std::size_t(f)].name + "\" pos=\"" + detail::mjcf_vec(to) + "\"/>\n";
-      if (to.norm() >= min_link) out += pad + "  <geom fromto=\"0 0 0 " + detail::mjcf_vec(to) + "\"/>\n";
     }
     stack.push_back({it.node, it.depth, true});
     const auto& ch = children[std::size_t(it.node)];
     for (auto c = ch.rbegin(); c != ch.rend(); ++c) stack.push_back({*c + 1, it.depth + 1, false});
   }
-  out += "  </worldbody>\n</mujoco>\n";
+  out += "  </worldbody>\n";
+  if (!collision.excluded().empty()) {
+    // The link volumes that touch at the A-pose by construction (links meeting at a joint).
+    out += "  <contact>\n";
+    auto body = [&](int j) { return j < 0 ? std::string("base") : model.joint(j).name; };
+    for (const auto& [a, b] : collision.excluded())
+      out += "    <exclude body1=\"" + body(a) + "\" body2=\"" + body(b) + "\"/>\n";
+    out += "  </contact>\n";
+  }
+  out += "</mujoco>\n";
   return out;
 }
 

@@ -64,9 +64,7 @@ Vector3<S> rpy_z_onto(const Vector3<S>& d) {
   return {atan2(-d.y(), hypot(d.x(), d.z())), atan2(d.x(), d.z()), S(0)};
 }
 
-// design_mjcf's geometry (metres), so the twins look and collide alike.
-inline constexpr double urdf_link_radius = design_link_radius, urdf_ball_radius = design_ball_radius,
-                        urdf_min_link = design_min_link, urdf_site_radius = design_site_radius;
+inline constexpr double urdf_site_radius = design_site_radius;
 inline constexpr double urdf_density = 1000;  // MuJoCo's default geom density, as design_mjcf's
 
 // Appends the shortest text of v that reads back to v; +0 for −0, which reads the same but looks odd.
@@ -88,12 +86,12 @@ struct UrdfSolid {
   S length;  // 0 for the sphere
 };
 
-// Mass, centre of mass and inertia about it (link frame) of `solids` at urdf_density, each solid's
-// own inertia moved by the parallel-axis theorem; overlaps count twice, as MuJoCo sums geoms.
+// Mass, centre of mass and inertia about it (link frame) of `solids` (cylinders of radius r, spheres
+// of radius b) at urdf_density, each solid's own inertia moved by the parallel-axis theorem; overlaps
+// count twice, as MuJoCo sums geoms.
 template <class S>
-void urdf_inertial(const std::vector<UrdfSolid<S>>& solids, S& mass, Vector3<S>& com, Matrix3<S>& inertia) {
+void urdf_inertial(const std::vector<UrdfSolid<S>>& solids, S r, S b, S& mass, Vector3<S>& com, Matrix3<S>& inertia) {
   const S pi = ScalarTraits<S>::pi(), rho = S(urdf_density);
-  const S r = S(urdf_link_radius), b = S(urdf_ball_radius);
   std::vector<S> m(solids.size());
   mass = 0;
   com.setZero();
@@ -135,10 +133,14 @@ void urdf_inertial(const std::vector<UrdfSolid<S>>& solids, S& mass, Vector3<S>&
 // no reference position), a joint limited to [0, 0] (URDF readers take 0 0 for "no limits"), and an
 // empty or repeated name among links and joints (one namespace, for SDFormat).
 template <class S>
-std::string design_urdf(const kinematics::ModelTpl<S>& model, const std::string& name, S scale) {
+std::string design_urdf(const kinematics::ModelTpl<S>& model, const std::string& name, S scale,
+                        const design::LinkVolumeOptionsTpl<S>& volumes = {}) {
   using V = Vector3<S>;
   require(scale > 0 && std::isfinite(scale), "design_urdf: scale must be positive and finite");
   require(!name.empty(), "design_urdf: the robot name must not be empty (urdfdom requires one)");
+  // design_mjcf's link volumes (metres), so the twins look and collide alike.
+  const S radius = scale * design::link_radius(model, volumes), ball = S(1.5) * radius;
+  const S min_link = scale * (volumes.min_length_fraction * design::link_length_scale(model));
   const int n = model.num_joints();
   std::set<std::string> names{"base"};
   auto claim = [&](const std::string& what, const std::string& item) {
@@ -183,7 +185,7 @@ std::string design_urdf(const kinematics::ModelTpl<S>& model, const std::string&
         out += "\" rpy=\"";
         xyz(detail::rpy_z_onto(s.direction));
         out += "\"/>\n      <geometry><cylinder radius=\"";
-        number(detail::urdf_link_radius);
+        number(double(radius));
         out += "\" length=\"";
         number(double(s.length));
         out += "\"/></geometry>\n";
@@ -203,7 +205,7 @@ std::string design_urdf(const kinematics::ModelTpl<S>& model, const std::string&
     S mass;
     V com;
     Matrix3<S> I;
-    detail::urdf_inertial(solids, mass, com, I);
+    detail::urdf_inertial(solids, radius, ball, mass, com, I);
     out += "    <inertial>\n      <origin xyz=\"";
     xyz(com);
     out += "\" rpy=\"0 0 0\"/>\n      <mass value=\"";
@@ -255,17 +257,19 @@ std::string design_urdf(const kinematics::ModelTpl<S>& model, const std::string&
       out += "    <dynamics damping=\"0.1\"/>\n  </joint>\n";  // design_mjcf's joint damping
     }
     // The solids design_mjcf gives this body: its sphere, a capsule to each child and frame that is
-    // not closer than urdf_min_link.
+    // not closer than the link volumes' minimum length. The sphere collides here (MuJoCo's URDF import
+    // takes the mass from the collision geometry), not in design_mjcf: a margin at the joints that
+    // the collision geometry of ROS tools keeps, conservatively.
     solids.assign(1, {V::Zero(), V::UnitZ(), S(0)});
     auto segment = [&](const V& to) {
       const S length = to.norm();
-      if (length >= S(detail::urdf_min_link)) solids.push_back({V(S(0.5) * to), V(to / length), length});
+      if (length >= min_link) solids.push_back({V(S(0.5) * to), V(to / length), length});
     };
     for (int c : children[std::size_t(node)]) segment(V(origin(c + 1) - o));
     for (int f : frames[std::size_t(node)]) segment(V(scale * model.frame(f).pose.p - o));
     out += "  <link name=\"" + link + "\">\n";
     inertial(solids);
-    for (const auto& s : solids) shape(s, "lego_link", detail::urdf_ball_radius, false);
+    for (const auto& s : solids) shape(s, "lego_link", double(ball), false);
     out += "  </link>\n";
     for (int f : frames[std::size_t(node)]) {
       const kinematics::FrameTpl<S>& F = model.frame(f);

@@ -32,10 +32,8 @@ struct ViewerOptions {
   // Per frame, nonzero where the design self-collides: red on the timeline and "self-collision" in
   // the info line. Empty (the default) or one entry per motion frame.
   std::vector<char> collision_frames;
-  // Metres per model unit of the robot files the page shows (design_mjcf's scale); 0: the 124 mm
-  // base-to-neck of reproduce_paper's files. Capsules are drawn design_link_radius thick at that
-  // scale, as thick as the robot MuJoCo simulates.
-  double metres_per_unit = 0;
+  // The link volumes drawn (design/link_volumes.hpp): as thick as the robot files' collision capsules.
+  design::LinkVolumeOptions volumes;
 };
 
 namespace detail {
@@ -166,7 +164,7 @@ function human(P,cm,f,alpha){const p=HP[f];
 function robot(P,cm,f){const p=RP[f];
  ctx.globalAlpha=1;ctx.lineCap='round';ctx.strokeStyle='rgba(40,50,60,0.10)';L.forEach(e=>shadow(cm,p[e[0]],p[e[1]],RC));
  L.forEach(e=>capsule(P,cm,p[e[0]],p[e[1]],RC,SIDE[e[2]],1));
- // Joint balls 1.5 times the capsule radius, as design_mjcf's 12 mm spheres on 8 mm capsules.
+  // Joint balls 1.5 times the capsule radius, as design_mjcf's spheres.
  for(let i=0;i<NJ;i++)sphere(P,cm,p[i],1.5*RC,DARK,1,false);
  sphere(P,cm,p[NJ],2*RC,[20,20,20],1,false);
  for(let k=0;k<6;k++)sphere(P,cm,p[NJ+1+k],1.5*RC,SIDE[k<3?1:2],1,true);
@@ -257,15 +255,13 @@ std::string viewer_html(const kinematics::ModelTpl<S>& model, const retarget::Hu
           "viewer_html: non-finite joint angles, IK targets or neck positions");
   require(options.collision_frames.empty() || int(options.collision_frames.size()) == F,
           "viewer_html: collision_frames must be empty or have one entry per motion frame");
-  require(options.metres_per_unit >= 0 && std::isfinite(options.metres_per_unit), "viewer_html: metres_per_unit must be >= 0");
   VectorX<S> per_frame;
   metrics::pose_errors_mm(result.joi, human.joi, J, &per_frame);  // also rejects non-finite JOI
   S human_neck(0);
   for (int f = 0; f < F; ++f) human_neck += (human.joi.col(J * f) + human.joi.col(J * f + 3)).norm() / S(2 * F);
   require(human_neck > S(0), "viewer_html: the human's shoulders sit at its pelvis");
   const double overlay = double(base_to_neck_scale(model, human_neck));
-  const double radius =
-      design_link_radius / (options.metres_per_unit > 0 ? options.metres_per_unit : double(base_to_neck_scale(model, S(0.124))));
+  const double radius = options.volumes.radius_fraction * double(design::link_length_scale(model));
 
   kinematics::DataTpl<S> data(model);
   std::string hjs = "[", rjs = "[", tjs = "[", pjs = "[", cjs = "[";

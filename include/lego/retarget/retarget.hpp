@@ -2,15 +2,20 @@
 // Per-frame retargeting of a prepared human motion onto a robot: scaled-direction targets for the
 // 6 JOI, then damped-least-squares IK over all the model's joints within their limits, warm-started
 // from the previous frame's solution (the first frame from the neutral pose). A workspace holds every
-// buffer for one model, so the frame loop never allocates.
+// buffer for one model, so the frame loop never allocates. Given the model's link volumes (a
+// geometry::CollisionModel), every frame's self-collision is checked and reported, and the IK can keep
+// the checked pairs a margin apart (RetargetOptions::collision, geometry/collision_penalty.hpp).
 #include <algorithm>
 #include <array>
+#include <optional>
 #include <utility>
 #include <vector>
 
 #include <Eigen/Core>
 
 #include "lego/core/error.hpp"
+#include "lego/geometry/collision_penalty.hpp"
+#include "lego/geometry/self_collision.hpp"
 #include "lego/kinematics/data.hpp"
 #include "lego/kinematics/fk.hpp"
 #include "lego/kinematics/ik.hpp"
@@ -18,6 +23,18 @@
 #include "lego/retarget/targets.hpp"
 
 namespace lego::retarget {
+
+// Collision-aware IK: the checked pairs of the workspace's link volumes are kept `margin_fraction` ×
+// the largest capsule radius apart by a penalty of weight `weight` (geometry/collision_penalty.hpp;
+// the targets weigh 1, and both costs scale alike with the model, so the weight has no unit).
+// Measured: docs/feasibility.md.
+template <class Scalar>
+struct CollisionAvoidanceTpl {
+  bool enabled = false;
+  Scalar margin_fraction = Scalar(0.25);
+  Scalar weight = Scalar(1e3);
+};
+using CollisionAvoidance = CollisionAvoidanceTpl<double>;
 
 template <class Scalar>
 struct RetargetOptionsTpl {
@@ -29,6 +46,8 @@ struct RetargetOptionsTpl {
   // (metres, or shoulder-to-base distances for decoded designs).
   kinematics::IkOptionsTpl<Scalar> ik = default_ik();
   HumanNeck neck = HumanNeck::shoulder_midpoint;
+  // Off by default (the paper's retargeting); needs a workspace made with link volumes.
+  CollisionAvoidanceTpl<Scalar> collision;
 
   static kinematics::IkOptionsTpl<Scalar> default_ik() {
     kinematics::IkOptionsTpl<Scalar> o;
@@ -64,20 +83,32 @@ using IkSummary = IkSummaryTpl<double>;
 // The buffers of retargeting onto one model: made once, reused for every motion and frame.
 template <class Scalar>
 struct RetargetWorkspaceTpl {
-  // For `model` with neutral pose `q_neutral` (the reference configuration when empty). Throws
-  // InvalidArgument if the model lacks a JOI frame or q_neutral has the wrong size or is not finite.
-  explicit RetargetWorkspaceTpl(const kinematics::ModelTpl<Scalar>& model, VectorX<Scalar> neutral = {})
+  // For `model` with neutral pose `q_neutral` (the reference configuration when empty) and, if given,
+  // its link volumes (then every frame's self-collision is checked). Throws InvalidArgument if the
+  // model lacks a JOI frame, q_neutral has the wrong size or is not finite, or the collision model
+  // was made for another model.
+  explicit RetargetWorkspaceTpl(const kinematics::ModelTpl<Scalar>& model, VectorX<Scalar> neutral = {},
+                                std::optional<geometry::CollisionModelTpl<Scalar>> link_volumes = std::nullopt)
       : data(model),
         q_neutral(neutral.size() == 0 ? model.reference_configuration() : std::move(neutral)),
         q(model.num_joints()),
-        targets(num_joi) {
+        targets(num_joi),
+        collision(std::move(link_volumes)) {
     segments = robot_segments(model, data, q_neutral);
+    if (collision) {
+      require(collision->num_joints() == model.num_joints(), "RetargetWorkspace: link volumes made for another model");
+      collision_data.emplace(*collision);
+      for (const auto& c : collision->capsules()) largest_radius = std::max(largest_radius, c.capsule.radius);
+    }
   }
 
   kinematics::DataTpl<Scalar> data;
   VectorX<Scalar> q_neutral, q;
   RobotSegmentsTpl<Scalar> segments;
   std::vector<kinematics::IkTargetTpl<Scalar>> targets;
+  std::optional<geometry::CollisionModelTpl<Scalar>> collision;
+  std::optional<geometry::CollisionDataTpl<Scalar>> collision_data;
+  Scalar largest_radius = Scalar(0);
 };
 using RetargetWorkspace = RetargetWorkspaceTpl<double>;
 
@@ -90,8 +121,18 @@ struct RetargetResultTpl {
   std::vector<kinematics::IkStatus> status;  // per frame
   std::vector<int> iterations;               // IK iterations per frame
   IkSummaryTpl<Scalar> ik;
+  // With link volumes (else empty / 0): per frame, the smallest signed distance of the checked pairs
+  // (model units; +∞ without pairs), and the frames with a pair below 0.
+  std::vector<Scalar> clearance;
+  int collision_frames = 0;
 
   int num_frames() const { return int(status.size()); }
+  // The smallest clearance over the frames (+∞ without link volumes or pairs).
+  Scalar min_clearance() const {
+    Scalar m = ScalarTraits<Scalar>::infinity();
+    for (Scalar c : clearance) m = std::min(m, c);
+    return m;
+  }
   // Sizes every buffer for n joints and F frames (allocates only if the sizes change).
   void resize(int n, int F) {
     if (joints.rows() != n || joints.cols() != F) joints.resize(n, F);
@@ -105,22 +146,31 @@ using RetargetResult = RetargetResultTpl<double>;
 
 // Retargets `human` onto `model` (the model `ws` was made for) into `result`, frame by frame; does
 // not allocate when `result` already has the sizes (model joints × human frames). A model without
-// joints keeps its fixed JOI (status: converged only if within tolerance, else unreachable).
+// joints keeps its fixed JOI (status: converged only if within tolerance, else unreachable). Throws
+// InvalidArgument when options ask for collision avoidance and ws has no link volumes.
 template <class S>
 void retarget(const kinematics::ModelTpl<S>& model, RetargetWorkspaceTpl<S>& ws, const HumanMotionTpl<S>& human,
               RetargetResultTpl<S>& result, const RetargetOptionsTpl<S>& options = {}) {
   require(ws.q.size() == model.num_joints() && ws.data.frame_pose.size() == std::size_t(model.num_frames()),
           "retarget: workspace made for another model");
+  require(!options.collision.enabled || ws.collision, "retarget: collision avoidance needs a workspace made with link volumes");
   const int F = human.num_frames();
   const int n = model.num_joints();
   result.resize(n, F);
   result.ik = {};
+  result.collision_frames = 0;
+  result.clearance.resize(ws.collision ? std::size_t(F) : 0);
+  std::optional<geometry::CollisionPenaltyTpl<S>> penalty;
+  if (options.collision.enabled)
+    penalty.emplace(*ws.collision, *ws.collision_data, S(options.collision.margin_fraction * ws.largest_radius), options.collision.weight);
   ws.q = ws.q_neutral;
   S error_sum(0);
   for (int f = 0; f < F; ++f) {
     scaled_direction_targets(ws.segments, human, f, ws.targets, options.neck);
     kinematics::IkResultTpl<S> r;
-    if (n > 0) {
+    if (n > 0 && penalty) {
+      r = kinematics::ik(model, ws.data, ws.targets.data(), ws.targets.size(), ws.q, options.ik, *penalty);
+    } else if (n > 0) {
       r = kinematics::ik(model, ws.data, ws.targets, ws.q, options.ik);
     } else {
       // Nothing to move: the ik() loop needs at least one joint to take a step.
@@ -134,6 +184,13 @@ void retarget(const kinematics::ModelTpl<S>& model, RetargetWorkspaceTpl<S>& ws,
       const Eigen::Index c = Eigen::Index(num_joi) * f + k;
       result.joi.col(c) = ws.data.frame_pose[ws.segments.frames[std::size_t(k)]].p;
       result.targets.col(c) = ws.targets[std::size_t(k)].position;
+    }
+    if (ws.collision) {
+      // The penalty left its check at the returned q; otherwise check here.
+      const S clearance = penalty ? ws.collision_data->min_distance
+                                  : geometry::detail::self_collision_unchecked(*ws.collision, ws.data, *ws.collision_data, S(0)).min_distance;
+      result.clearance[std::size_t(f)] = clearance;
+      if (clearance < S(0)) ++result.collision_frames;
     }
     result.status[std::size_t(f)] = r.status;
     result.iterations[std::size_t(f)] = r.iterations;
@@ -168,6 +225,8 @@ RetargetResultTpl<S> concatenate(const std::vector<RetargetResultTpl<S>>& parts)
     r.targets.middleCols(J * f0, J * n) = p.targets;
     std::copy(p.status.begin(), p.status.end(), r.status.begin() + f0);
     std::copy(p.iterations.begin(), p.iterations.end(), r.iterations.begin() + f0);
+    r.clearance.insert(r.clearance.end(), p.clearance.begin(), p.clearance.end());
+    r.collision_frames += p.collision_frames;
     for (std::size_t k = 0; k < r.ik.status.size(); ++k) r.ik.status[k] += p.ik.status[k];
     r.ik.iterations += p.ik.iterations;
     r.ik.max_error = std::max(r.ik.max_error, p.ik.max_error);

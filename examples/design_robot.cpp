@@ -153,12 +153,7 @@ int run(const Options& o, int rank, int ranks) {
   eo.voo.n_init = std::min(eo.voo.n_init, o.evaluations);
   eo.search = o.method == "lego_plus" ? lego_plus_search() : SearchSpec{o.method == "cmaes" ? SearchAlgorithm::cmaes : SearchAlgorithm::voo};
   eo.objective.weights = o.weights;
-  if (o.collisions == "on") {
-    eo.objective.collisions = true;
-    eo.objective.retarget.collision.enabled = true;
-    eo.objective.lambda_collision = 1;
-    eo.objective.ranges = design::load_joint_ranges(o.source + "/data/joint_ranges.csv");
-  }
+  if (o.collisions == "on") enable_feasibility(eo.objective, design::load_joint_ranges(o.source + "/data/joint_ranges.csv"));
   eo.progress = [&](double fraction, const std::string& line) { progress.update(fraction, line); };
 #ifdef LEGO_HAVE_MPI
   if (ranks > 1)  // o.threads workers per rank, as the default runner has
@@ -193,12 +188,9 @@ int run(const Options& o, int rank, int ranks) {
     write_file(out / "best.urdf", report::design_urdf(d.model, "best", scale));
     std::string title = "design_robot: ";
     for (std::size_t m = 0; m < names.size(); ++m) title += (m ? ", " : "") + names[m];
-    const retarget::RetargetResult all = retarget::concatenate(ws.results);
-    report::ViewerOptions view;
-    for (double c : all.clearance) view.collision_frames.push_back(char(c < 0));
-    write_file(out / "viewer.html", report::viewer_html(d.model, retarget::concatenate(prepared), all,
+    write_file(out / "viewer.html", report::viewer_html(d.model, retarget::concatenate(prepared), retarget::concatenate(ws.results),
                                                         title + " (N_tot = " + std::to_string(d.n_tot) + ", J = " +
-                                                            plot::format("%.1f", J.value) + ")", view));
+                                                            plot::format("%.1f", J.value) + ")"));
     std::vector<report::ConvergenceSeries> series{{std::string(method_label(space)) + ", " + o.method, {}}};
     for (const auto& r : study.runs) series.front().runs.push_back(r.best_so_far);
     write_file(out / "convergence.svg",

@@ -98,58 +98,6 @@ double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::
 
 using lego_examples::cli::write_file;
 
-// Every run: its method, motion set, index, seed, best J and best-so-far J after each evaluation
-// (docs/search.md's curves and tests are computed from this file).
-std::string runs_csv(const std::vector<Cell>& cells) {
-  Eigen::Index n = 0;
-  for (const Cell& c : cells)
-    for (const RunResult& r : c.runs) n = std::max(n, r.best_so_far.size());
-  std::string csv = "method,motion,run,seed,best";
-  for (Eigen::Index i = 1; i <= n; ++i) csv += ",e" + std::to_string(i);
-  csv += "\n";
-  for (const Cell& c : cells)
-    for (std::size_t k = 0; k < c.runs.size(); ++k) {
-      const RunResult& r = c.runs[k];
-      csv += std::string(method_name(c.method)) + "," + c.motion + "," + std::to_string(k) + "," + std::to_string(r.seed) + "," +
-             format("%.17g", r.best);
-      for (Eigen::Index i = 0; i < n; ++i) csv += "," + (i < r.best_so_far.size() ? format("%.17g", r.best_so_far(i)) : std::string());
-      csv += "\n";
-    }
-  return csv;
-}
-
-// Every run's best design scored again with self-collision checked (and, under --feasibility, with
-// the run's own options): J, its parts and the percentage of frames in collision (C). Without
-// --feasibility checking changes nothing, so J is the run's best exactly.
-std::string best_designs_csv(const LatentModels& models, const std::vector<Cell>& cells, const std::vector<MotionSet>& sets,
-                             const ObjectiveOptions& options, int threads) {
-  ObjectiveOptions checked = options;
-  checked.collisions = true;
-  std::vector<std::pair<const Cell*, std::size_t>> jobs;
-  for (const Cell& c : cells)
-    for (std::size_t k = 0; k < c.runs.size(); ++k) jobs.push_back({&c, k});
-  std::vector<std::string> rows(jobs.size());
-  parallel_for(int(jobs.size()), threads, [&](int i, int) {
-    const auto [c, k] = jobs[std::size_t(i)];
-    const RunResult& r = c->runs[k];
-    std::string row = std::string(method_name(c->method)) + "," + c->motion + "," + std::to_string(k) + ",";
-    const auto set = std::find_if(sets.begin(), sets.end(), [&](const MotionSet& s) { return s.name == c->motion; });
-    if (r.best_point.size() == 0 || set == sets.end()) {
-      rows[std::size_t(i)] = row + "inf,,,,\n";
-      return;
-    }
-    ObjectiveWorkspace ws;
-    const ObjectiveValue J = evaluate_method(models, c->method, r.best_point, *set, ws, checked);
-    double clearance = std::numeric_limits<double>::infinity();
-    for (const MotionScore& m : J.motions) clearance = std::min(clearance, m.min_clearance);
-    rows[std::size_t(i)] = row + format("%.17g", J.value) + "," + format("%.17g", J.pa_mpjpe_sum_mm) + "," + std::to_string(J.n_tot) +
-                           "," + format("%.17g", J.collision_percent) + "," + format("%.17g", clearance) + "\n";
-  });
-  std::string csv = "method,motion,run,J,pa_mpjpe_sum_mm,n_tot,collision_percent,min_clearance_base_to_neck\n";
-  for (const std::string& row : rows) csv += row;
-  return csv;
-}
-
 std::string bvh_path(const Options& o, const PaperMotion& m) { return o.shared + "/motions/" + m.id + ".bvh"; }
 
 // The three prepared motions: from the BVH files when all exist (and not --embedded), else embedded.
@@ -221,12 +169,7 @@ int run(const Options& o) {
   eo.voo.acceptance = o.acceptance;
   eo.search = o.search;
   eo.master_seed = o.master_seed;
-  if (o.feasibility) {
-    eo.objective.collisions = true;
-    eo.objective.retarget.collision.enabled = true;
-    eo.objective.lambda_collision = o.collision_weight;
-    eo.objective.ranges = design::load_joint_ranges(o.source + "/data/joint_ranges.csv");
-  }
+  if (o.feasibility) enable_feasibility(eo.objective, design::load_joint_ranges(o.source + "/data/joint_ranges.csv"), o.collision_weight);
   eo.progress = [&](double fraction, const std::string& line) { progress.update(fraction, line); };
   progress.note("experiments: " + std::to_string(o.methods.size()) + " methods x 4 motion sets x " + std::to_string(runs) +
                 " runs x 46 evaluations");
@@ -245,8 +188,8 @@ int run(const Options& o) {
   const report::Table1 table = report::table1(cells, o.methods, set_names, load_paper_table1(o.source + "/data/paper_table1.csv"),
                                               runs, paper_rule ? "paper's radius rule" : "exact Voronoi acceptance");
   write_file(out / "table1.csv", table.csv);
-  write_file(out / "runs.csv", runs_csv(cells));
-  write_file(out / "best_designs.csv", best_designs_csv(models, cells, sets, eo.objective, o.threads));
+  write_file(out / "runs.csv", report::runs_csv(cells));
+  write_file(out / "best_designs.csv", report::best_designs_csv(cells, rescore_best_designs(models, cells, sets, eo.objective, o.threads)));
   write_file(out / "table1.md", "# Table I (reproduced)\n\n" + table.note + table.markdown + table.reductions);
 
   std::vector<report::ConvergenceSeries> series;  // Fig. 3

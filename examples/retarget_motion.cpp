@@ -187,13 +187,10 @@ int main(int argc, char** argv) {
     write_file(out_dir + "/collisions.csv", ccsv);
     const double min_clearance_mm = 1000 * to_metres * r.min_clearance();
     const double out_fps = 1 / human.frame_time;
-    report::ViewerOptions view;
-    for (double c : r.clearance) view.collision_frames.push_back(char(c < 0));
     write_file(out_dir + "/viewer.html",
                report::viewer_html(model, human, r, design.name + " ← " + motion_file.substr(motion_file.find_last_of('/') + 1) +
                                                         " (PA-MPJPE " + number(J.motions[0].pa_mpjpe_mm) + " mm, N_tot " +
-                                                        std::to_string(design.n_tot) + ")",
-                                   view));
+                                                        std::to_string(design.n_tot) + ")"));
 
     const auto& ik = r.ik;
     std::string m;

@@ -28,6 +28,7 @@
 #include "lego/design/decode.hpp"
 #include "lego/design/joint_ranges.hpp"
 #include "lego/design/projection.hpp"
+#include "lego/design/robot_joint_ranges.hpp"
 #include "lego/design/screw_features.hpp"
 #include "lego/core/number.hpp"
 #include "lego/metrics/mpjpe.hpp"

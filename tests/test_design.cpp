@@ -23,6 +23,7 @@
 #include "lego/design/joint_ranges.hpp"
 #include "lego/design/mirror.hpp"
 #include "lego/design/projection.hpp"
+#include "lego/design/robot_joint_ranges.hpp"
 #include "lego/design/screw_features.hpp"
 #include "lego/io/load_robot.hpp"
 #include "lego/kinematics/fk.hpp"

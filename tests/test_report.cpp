@@ -166,6 +166,9 @@ BOOST_AUTO_TEST_CASE(viewer_page_carries_every_frame_and_fetches_nothing) {
   const std::string marked = report::viewer_html(model, human, r, "x", options);
   BOOST_TEST(marked.find("C=[1,3,4], RS=") != std::string::npos);
   BOOST_TEST(marked.find("RR=" + report::detail::page_number(0.05 * 0.4) + ",") != std::string::npos);
+  retarget::RetargetResult checked = r;  // retargeted with link volumes: marked from its clearance
+  checked.clearance = {0.1, -0.01, 0.2, -0.3, -0.2};
+  BOOST_TEST(report::viewer_html(model, human, checked, "x").find("C=[1,3,4], RS=") != std::string::npos);
 
   retarget::RetargetResult wrong = r;
   wrong.resize(model.num_joints(), F + 1);

@@ -16,6 +16,7 @@
 #include "lego/design/link_volumes.hpp"
 #include "lego/design/mirror.hpp"
 #include "lego/design/projection.hpp"
+#include "lego/design/robot_joint_ranges.hpp"
 #include "lego/design/screw_features.hpp"
 #include "lego/design/taxonomy.hpp"
 
@@ -41,5 +42,6 @@
 #include "lego/report/latent_report.hpp"
 #include "lego/report/paper_report.hpp"
 #include "lego/report/robot_gallery.hpp"
+#include "lego/report/run_files.hpp"
 #include "lego/report/table1.hpp"
 #include "lego/report/viewer_html.hpp"

@@ -4,7 +4,8 @@
 // it. This header offers, per half-layout slot, the range the curated robots give the joint in that
 // slot instead: the median of their lower offsets (lower limit − A-pose value) and the median of
 // their upper offsets, over the robots whose slot holds a limited joint (right arm and centre: what
-// the 120-D vector encodes). A slot no limited robot fills keeps the ±150° default.
+// the 120-D vector encodes; computed by design/robot_joint_ranges.hpp). A slot no limited robot fills
+// keeps the ±150° default.
 //
 // Sense. An angle's sign is tied to the axis sense. Encoding never flips an axis (ω is the file's axis
 // turned into the canonical frame), but the files choose the sense freely: one robot's elbow flexes
@@ -24,16 +25,13 @@
 #include <vector>
 
 #include <Eigen/Core>
-#include <Eigen/Eigenvalues>
 
 #include "lego/core/error.hpp"
 #include "lego/core/number.hpp"
 #include "lego/core/scalar.hpp"
 #include "lego/core/types.hpp"
 #include "lego/design/decode.hpp"
-#include "lego/design/detail/curated_robot.hpp"
 #include "lego/design/detail/reflection.hpp"
-#include "lego/design/screw_features.hpp"
 #include "lego/design/taxonomy.hpp"
 
 namespace lego::design {
@@ -58,66 +56,12 @@ using JointRanges = JointRangesTpl<double>;
 // The columns of data/joint_ranges.csv.
 inline constexpr const char* joint_ranges_header = "slot,robots,lower_deg,upper_deg,axis_x,axis_y,axis_z";
 
-namespace detail {
-template <class S>
-S median(std::vector<S> v) {
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : (v[n / 2 - 1] + v[n / 2]) / S(2);
-}
-}  // namespace detail
-
 // The range of slot `r` for a joint turning about `axis` (unit): [lower, upper] when the axis points
 // along the slot's reference direction (or the slot has none), else [−upper, −lower].
 template <class S>
 std::array<S, 2> range_about_axis(const SlotRangeTpl<S>& r, const Vector3<S>& axis) {
   if (r.axis.dot(axis) >= S(0)) return {r.lower, r.upper};
   return {-r.upper, -r.lower};
-}
-
-// The table of `robots`: per half-layout slot, the median lower and upper offsets from the A-pose
-// over the robots whose slot holds a limited joint, each in the sense of the slot's reference
-// direction. A zero-width range (lower = upper: THEMIS's exporter writes 0 0) is a placeholder, not
-// a limit, and counts as unlimited, as in design/apose.hpp. Throws what encode_screw throws.
-template <class S>
-JointRangesTpl<S> joint_ranges(const std::vector<CuratedRobotTpl<S>>& robots) {
-  struct Sample { Vector3<S> axis; S lower, upper; };
-  std::array<std::vector<Sample>, half_slots> samples;
-  for (const CuratedRobotTpl<S>& r : robots) {
-    const ScrewFeaturesTpl<S> f = encode_screw(r);
-    for (int h = 0; h < half_slots; ++h) {
-      const int s = full_of_half(h), j = r.slots[s];
-      if (j < 0 || !f.valid[s]) continue;
-      const kinematics::JointTpl<S>& J = r.robot.model.joint(j);
-      if (!J.limited || !(J.lower < J.upper)) continue;
-      samples[h].push_back({f.slots.col(s).template head<3>(), J.lower - r.apose[j], J.upper - r.apose[j]});
-    }
-  }
-  JointRangesTpl<S> out;
-  for (int h = 0; h < half_slots; ++h) {
-    if (samples[h].empty()) continue;
-    // e: the axis the robots' ω cluster around whatever their sense (the top eigenvector of Σ ω ωᵀ),
-    // signed so that its largest component is positive.
-    Matrix3<S> scatter = Matrix3<S>::Zero();
-    for (const Sample& x : samples[h]) scatter += x.axis * x.axis.transpose();
-    Vector3<S> e = Eigen::SelfAdjointEigenSolver<Matrix3<S>>(scatter).eigenvectors().col(2);
-    int k = 0;
-    for (int c = 1; c < 3; ++c)
-      if (std::abs(e[c]) > std::abs(e[k])) k = c;
-    if (e[k] < S(0)) e = -e;
-    std::vector<S> lower, upper;
-    for (const Sample& x : samples[h]) {
-      const bool along = x.axis.dot(e) >= S(0);
-      lower.push_back(along ? x.lower : -x.upper);
-      upper.push_back(along ? x.upper : -x.lower);
-    }
-    SlotRangeTpl<S>& r = out.slots[std::size_t(h)];
-    r.lower = detail::median(lower);  // ≤ median(upper), since every lower ≤ its upper
-    r.upper = detail::median(upper);
-    r.axis = e;
-    r.robots = int(samples[h].size());
-  }
-  return out;
 }
 
 // Gives every joint of the decoded design `d` (decode_screw or decode_dh) its slot's range, about

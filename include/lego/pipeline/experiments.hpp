@@ -15,6 +15,7 @@
 #include <cstdio>
 #include <functional>
 #include <mutex>
+#include <utility>
 #include <string>
 #include <vector>
 
@@ -250,6 +251,35 @@ std::vector<S> oracle_samples(const LatentModelsTpl<S>& models, Method m, const 
 }
 
 // The cell of `cells` for method m on motion set `motion`, or nullptr.
+// Every run's best design scored again with `options` and self-collision checked (collisions on):
+// per cell, per run, its J and parts (value +∞ for a run that scored nothing). With options' own
+// feasibility off, checking changes nothing: value is the run's best exactly. Deterministic for any
+// thread count.
+template <class S>
+std::vector<std::vector<ObjectiveValueTpl<S>>> rescore_best_designs(const LatentModelsTpl<S>& models,
+                                                                   const std::vector<CellTpl<S>>& cells,
+                                                                   const std::vector<MotionSetTpl<S>>& sets,
+                                                                   const ObjectiveOptionsTpl<S>& options, int threads) {
+  ObjectiveOptionsTpl<S> checked = options;
+  checked.collisions = true;
+  std::vector<std::vector<ObjectiveValueTpl<S>>> out(cells.size());
+  std::vector<std::pair<std::size_t, std::size_t>> jobs;
+  for (std::size_t c = 0; c < cells.size(); ++c) {
+    out[c].resize(cells[c].runs.size());
+    for (std::size_t k = 0; k < cells[c].runs.size(); ++k) jobs.push_back({c, k});
+  }
+  parallel_for(int(jobs.size()), threads, [&](int i, int) {
+    const auto [c, k] = jobs[std::size_t(i)];
+    const RunResultTpl<S>& r = cells[c].runs[k];
+    const auto set = std::find_if(sets.begin(), sets.end(), [&](const MotionSetTpl<S>& m) { return m.name == cells[c].motion; });
+    if (set == sets.end()) throw InvalidArgument("rescore_best_designs: no motion set '" + cells[c].motion + "'");
+    if (r.best_point.size() == 0) return;  // nothing scored: +∞
+    ObjectiveWorkspaceTpl<S> ws;
+    out[c][k] = evaluate_method(models, cells[c].method, r.best_point, *set, ws, checked);
+  });
+  return out;
+}
+
 template <class S>
 const CellTpl<S>* find_cell(const std::vector<CellTpl<S>>& cells, Method m, const std::string& motion) {
   for (const CellTpl<S>& c : cells)

@@ -17,6 +17,7 @@
 #include <cstddef>
 #include <limits>
 #include <optional>
+#include <utility>
 #include <string>
 #include <vector>
 
@@ -88,6 +89,17 @@ struct ObjectiveWorkspaceTpl {
   std::vector<retarget::RetargetResultTpl<Scalar>> results;  // per motion, after objective()
 };
 using ObjectiveWorkspace = ObjectiveWorkspaceTpl<double>;
+
+// The feasibility setting (docs/feasibility.md) on `options`: link volumes checked and kept apart
+// by the IK, `ranges` on every decoded design, λ_c = lambda_collision (mm per percent of frames in
+// collision).
+template <class S>
+void enable_feasibility(ObjectiveOptionsTpl<S>& options, design::JointRangesTpl<S> ranges, S lambda_collision = S(1)) {
+  options.collisions = true;
+  options.retarget.collision.enabled = true;
+  options.lambda_collision = lambda_collision;
+  options.ranges = std::move(ranges);
+}
 
 // A decoded design as `options` score it: with the dataset's joint ranges when options.ranges is set.
 template <class S>

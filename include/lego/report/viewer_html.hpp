@@ -30,7 +30,8 @@ namespace lego::report {
 // What the viewer shows beyond the motion itself.
 struct ViewerOptions {
   // Per frame, nonzero where the design self-collides: red on the timeline and "self-collision" in
-  // the info line. Empty (the default) or one entry per motion frame.
+  // the info line. Empty (the default: the frames the result's clearance puts below 0, when it was
+  // retargeted with link volumes) or one entry per motion frame.
   std::vector<char> collision_frames;
   // The link volumes drawn (design/link_volumes.hpp): as thick as the robot files' collision capsules.
   design::LinkVolumeOptions volumes;
@@ -280,7 +281,10 @@ std::string viewer_html(const kinematics::ModelTpl<S>& model, const retarget::Hu
     for (int k = 0; k < J; ++k) detail::append_xyz(tjs, Vector3<S>(result.targets.col(J * f + k)), k == 0);
     tjs += "]";
     pjs += (f ? "," : "") + detail::page_number(double(per_frame[f]));
-    if (!options.collision_frames.empty() && options.collision_frames[std::size_t(f)])
+    const bool colliding = options.collision_frames.empty()
+                               ? std::size_t(f) < result.clearance.size() && result.clearance[std::size_t(f)] < S(0)
+                               : options.collision_frames[std::size_t(f)] != 0;
+    if (colliding)
       cjs += (cjs.size() > 1 ? "," : "") + std::to_string(f);
   }
   hjs += "]", rjs += "]", tjs += "]", pjs += "]", cjs += "]";

@@ -12,6 +12,8 @@
 // spheres allow it, after fk), target ≤ 2 µs, beside MuJoCo's mj_collision on design_mjcf's file of
 // the same robot and frames (each frame's geom poses restored first, a 3 KB copy, counted);
 // BM_RetargetFrame plain and with the collision-aware IK, per frame, target ≤ 2 × plain.
+// BM_InverseDynamics: fk + RNEA from q, q̇, q̈ to τ of the same robot with its link volumes' mass,
+// target ≤ 0.5 µs and ≥ 5 × MuJoCo's mj_kinematics + mj_comPos + mj_comVel + mj_rne on its file.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -23,6 +25,7 @@
 #include "../tests/support/random_models.hpp"
 #include "lego/design/curation.hpp"
 #include "lego/design/screw_features.hpp"
+#include "lego/dynamics/rnea.hpp"
 #include "lego/io/csv.hpp"
 #include "lego/opt/batch_evaluate.hpp"
 #include "lego/opt/box.hpp"
@@ -91,6 +94,22 @@ void BM_Objective_Humanoid(benchmark::State& state) {
   count_motions(state, 1);
 }
 BENCHMARK(BM_Objective_Humanoid)->Unit(benchmark::kMillisecond);
+
+// The same with the torque term: joint torques along every retargeted motion (target ≤ 1.2 × above).
+void BM_Objective_Humanoid_Torques(benchmark::State& state) {
+  const kinematics::Model model = testing::humanoid_upper_body();
+  pipeline::ObjectiveWorkspace ws;
+  pipeline::ObjectiveOptions options;
+  options.torques = true;
+  double T = 0;
+  for (auto _ : state) {
+    T = pipeline::objective(model, 20, motions(), ws, options).peak_torque;
+    benchmark::DoNotOptimize(T);
+  }
+  state.SetLabel("sum of peak torques " + std::to_string(T) + " N m");
+  count_motions(state, 1);
+}
+BENCHMARK(BM_Objective_Humanoid_Torques)->Unit(benchmark::kMillisecond);
 
 // Every curated robot's design, one batch, on `threads` threads: each thread's calls make their own
 // workspace (allocation per design, never per frame). Values must not depend on the thread count.
@@ -270,6 +289,82 @@ void BM_SelfCollision_MuJoCo(benchmark::State& state) {
   std::filesystem::remove(path);
 }
 BENCHMARK(BM_SelfCollision_MuJoCo)->Unit(benchmark::kMicrosecond);
+#endif
+
+// Inverse dynamics of the humanoid's design model (its link volumes' mass, design_dynamic_model) at
+// the dance's frames with central-difference velocities and accelerations: lego's fk + RNEA, and
+// MuJoCo's mj_kinematics + mj_comPos + mj_comVel + mj_rne on design_mjcf's file of it (the same
+// inertials), from q, q̇, q̈ to τ.
+struct DanceDynamics {
+  kinematics::Model model = design::design_dynamic_model(dressed().model, 1.0);
+  Eigen::MatrixXd q, v, a;
+  DanceDynamics() {
+    const Eigen::MatrixXd& Q = dressed().dance.joints;
+    const double h = motions()[1].frame_time;
+    const Eigen::Index F = Q.cols() - 2;
+    q = Q.middleCols(1, F);
+    v = (Q.rightCols(F) - Q.leftCols(F)) / (2 * h);
+    a = (Q.rightCols(F) - 2 * Q.middleCols(1, F) + Q.leftCols(F)) / (h * h);
+  }
+};
+const DanceDynamics& dance_dynamics() {
+  static const DanceDynamics d;
+  return d;
+}
+
+void BM_InverseDynamics(benchmark::State& state) {
+  const DanceDynamics& d = dance_dynamics();
+  kinematics::Data data(d.model);
+  Eigen::VectorXd tau(d.model.num_joints());
+  const Eigen::Vector3d g = dynamics::standard_gravity();
+  Eigen::Index f = 0;
+  for (auto _ : state) {
+    dynamics::rnea(d.model, data, d.q.col(f), d.v.col(f), d.a.col(f), g, tau);
+    benchmark::DoNotOptimize(tau.data());
+    if (++f == d.q.cols()) f = 0;
+  }
+}
+BENCHMARK(BM_InverseDynamics)->Unit(benchmark::kMicrosecond);
+
+#ifdef LEGO_HAVE_MUJOCO
+void BM_InverseDynamics_MuJoCo(benchmark::State& state) {
+  const DanceDynamics& d = dance_dynamics();
+  const auto path = std::filesystem::temp_directory_path() / "lego_bench_rnea.xml";
+  std::ofstream(path) << report::design_mjcf(dressed().model, "humanoid", 1.0);
+  char error[1000] = "";
+  mjModel* m = mj_loadXML(path.string().c_str(), nullptr, error, sizeof error);
+  std::filesystem::remove(path);
+  if (!m) {
+    state.SkipWithError(error);
+    return;
+  }
+  m->opt.gravity[2] = -9.81;
+  mjData* md = mj_makeData(m);
+  std::vector<int> adr(std::size_t(d.model.num_joints())), dof(adr.size());
+  for (int j = 0; j < d.model.num_joints(); ++j) {
+    const int id = mj_name2id(m, mjOBJ_JOINT, d.model.joint(j).name.c_str());
+    adr[std::size_t(j)] = m->jnt_qposadr[id];
+    dof[std::size_t(j)] = m->jnt_dofadr[id];
+  }
+  std::vector<mjtNum> tau(std::size_t(m->nv));
+  Eigen::Index f = 0;
+  for (auto _ : state) {
+    for (int j = 0; j < d.model.num_joints(); ++j) {
+      md->qpos[adr[std::size_t(j)]] = d.q(j, f);
+      md->qvel[dof[std::size_t(j)]] = d.v(j, f);
+      md->qacc[dof[std::size_t(j)]] = d.a(j, f);
+    }
+    mj_kinematics(m, md);
+    mj_comPos(m, md);
+    mj_comVel(m, md);
+    mj_rne(m, md, 1, tau.data());
+    benchmark::DoNotOptimize(tau.data());
+    if (++f == d.q.cols()) f = 0;
+  }
+  mj_deleteData(md);
+  mj_deleteModel(m);
+}
+BENCHMARK(BM_InverseDynamics_MuJoCo)->Unit(benchmark::kMicrosecond);
 #endif
 
 // Arg 0: the paper's IK; 1: collision-aware. Per frame of the dance.

@@ -39,7 +39,7 @@ struct Options {
   std::vector<std::string> motions;
   std::vector<double> weights;
   UserMotionOptions read;
-  std::string model = "screw_isoae", method = "voo", latent, out, source = LEGO_SOURCE_DIR, command, collisions = "off";
+  std::string model = "screw_isoae", method = "voo", latent, out, source = LEGO_SOURCE_DIR, command, collisions = "off", torque = "off";
   int evaluations = 46, seeds = 10, threads = 2;
   std::uint64_t master_seed = paper_master_seed;
   bool quiet = false;
@@ -82,6 +82,7 @@ Options parse(int argc, char** argv) {
            "the search: the paper's VOO or CMA-ES over [-15, 15]^d, or lego_plus (CMA-ES in the robots' codes' box, docs/search.md)");
   p.choice("--collisions", o.collisions, {"on", "off"},
            "on: feasible designs (docs/feasibility.md): link volumes kept apart by the IK, the dataset's joint ranges, 1 mm per % of frames in collision in J");
+  p.choice("--torque", o.torque, {"on", "off"}, "on: 1 mm per N·m of peak joint torque in J, the robot at the performer's size (docs/dynamics.md)");
   p.value("--evaluations", o.evaluations, "N", "full objective evaluations per seed", 2, 100000);
   p.value("--seeds", o.seeds, "N", "independent searches; the best design over them is kept", 1, 10000);
   p.value("--master-seed", o.master_seed, "S", "the seed the searches' seeds derive from (the paper's experiments: 123456789)", 0, (1ll << 62));
@@ -143,6 +144,10 @@ int run(const Options& o, int rank, int ranks) {
   const LatentModels models = latent_models(o, space);
   progress.end();
 
+  double neck = 0;  // the robot at the performer's size: base-to-neck as the mean pelvis-to-neck distance
+  int frames = 0;
+  for (const auto& m : prepared)
+    for (int f = 0; f < m.num_frames(); ++f) neck += m.neck.col(f).norm(), ++frames;
   DesignStudyOptions so;
   so.method = space;
   so.evaluations = o.evaluations;
@@ -154,6 +159,7 @@ int run(const Options& o, int rank, int ranks) {
   eo.search = o.method == "lego_plus" ? lego_plus_search() : SearchSpec{o.method == "cmaes" ? SearchAlgorithm::cmaes : SearchAlgorithm::voo};
   eo.objective.weights = o.weights;
   if (o.collisions == "on") enable_feasibility(eo.objective, design::load_joint_ranges(o.source + "/data/joint_ranges.csv"));
+  if (o.torque == "on") eo.objective.torques = true, eo.objective.torque_base_to_neck = neck / frames, eo.objective.lambda_torque = 1;
   eo.progress = [&](double fraction, const std::string& line) { progress.update(fraction, line); };
 #ifdef LEGO_HAVE_MPI
   if (ranks > 1)  // o.threads workers per rank, as the default runner has
@@ -168,20 +174,14 @@ int run(const Options& o, int rank, int ranks) {
   progress.end();
   const StudyEvaluation* best = study.best();
   if (!best) throw Error("no design could be scored: " + (study.runs.empty() ? std::string() : study.runs.front().first_failure));
-
   progress.begin("files");
   auto d = method_design(models, space, best->z);
   prepare_design(d, eo.objective);
-  // The robot at the performer's size: base-to-neck as the motions' mean pelvis-to-neck distance.
-  double neck = 0;
-  int frames = 0;
-  for (const auto& m : prepared)
-    for (int f = 0; f < m.num_frames(); ++f) neck += m.neck.col(f).norm(), ++frames;
   const double scale = report::base_to_neck_scale(d.model, neck / frames);
   ObjectiveWorkspace ws;
   const ObjectiveValue J = objective(d.model, d.n_tot, prepared, ws, eo.objective);
   const fs::path out(o.out);
-  const std::vector<std::string> files = {"best.xml", "best.urdf", "viewer.html", "convergence.svg", "evaluations.csv", "report.md"};
+  const std::vector<std::string> files = {"best.xml", "best.urdf", "viewer.html", "convergence.svg", "pareto.svg", "evaluations.csv", "report.md"};
   if (rank == 0) {
     using lego_examples::cli::write_file;
     write_file(out / "best.xml", report::design_mjcf(d.model, "best", scale));
@@ -195,6 +195,7 @@ int run(const Options& o, int rank, int ranks) {
     for (const auto& r : study.runs) series.front().runs.push_back(r.best_so_far);
     write_file(out / "convergence.svg",
                report::convergence_svg(series, {}, title + ": mean best-so-far J over " + std::to_string(o.seeds) + " seeds"));
+    write_file(out / "pareto.svg", report::study_pareto_svg(study, eo.objective.collisions, eo.objective.torques, title + ": evaluated designs"));
     write_file(out / "evaluations.csv", report::evaluations_csv(study, names));
     report::DesignReport rep;
     rep.command = o.command;

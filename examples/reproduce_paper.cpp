@@ -38,7 +38,7 @@ using plot::format;
 
 struct Options {
   bool quick = false, embedded = false, quiet = false, feasibility = false;
-  double collision_weight = 1;
+  double collision_weight = 1, torque_weight = 0;
   int threads = 2, runs = paper_runs, oracle = 500, epochs = 1000;
   std::string out = "results", export_motions, shared = LEGO_SHARED_DATA_DIR, source = LEGO_SOURCE_DIR;
   double iso_weight = 1e-7;
@@ -71,6 +71,7 @@ Options parse(int argc, char** argv) {
   p.flag("--embedded", o.embedded, "use the embedded motions even when the shared BVH files exist");
   p.flag("--feasibility", o.feasibility, "link volumes, collision-aware IK, dataset joint ranges, λ_c·C in J (docs/feasibility.md)");
   p.value("--collision-weight", o.collision_weight, "L", "λ_c of --feasibility: mm per percent of frames in collision", 0, 1e6);
+  p.value("--torque-weight", o.torque_weight, "L", "λ_τ: mm per N·m of peak joint torque at 124 mm base-to-neck (docs/dynamics.md)", 0, 1e6);
   p.value("--shared", o.shared, "DIR", "the shared data folder (motions/*.bvh)").defaults("../shared/data of the source tree");
   p.value("--source", o.source, "DIR", "the source tree (data/ is read from it)").defaults("this build's source tree");
   p.value("--export-motions", o.export_motions, "DIR", "only write DIR/<id>_joi.csv from the BVH files and exit");
@@ -169,6 +170,7 @@ int run(const Options& o) {
   eo.voo.acceptance = o.acceptance;
   eo.search = o.search;
   eo.master_seed = o.master_seed;
+  if (o.torque_weight > 0) eo.objective.torques = true, eo.objective.lambda_torque = o.torque_weight;
   if (o.feasibility) enable_feasibility(eo.objective, design::load_joint_ranges(o.source + "/data/joint_ranges.csv"), o.collision_weight);
   eo.progress = [&](double fraction, const std::string& line) { progress.update(fraction, line); };
   progress.note("experiments: " + std::to_string(o.methods.size()) + " methods x 4 motion sets x " + std::to_string(runs) +
@@ -249,7 +251,8 @@ int run(const Options& o) {
                                    (o.search.algorithm == SearchAlgorithm::cmaes ? " --search cmaes" : "") +
                                    (o.search.region == SearchRegion::codes_box ? " --region codes" : "") +
                                    (o.master_seed != paper_master_seed ? " --master-seed " + std::to_string(o.master_seed) : "") +
-                                   (o.feasibility ? " --feasibility --collision-weight " + format("%g", o.collision_weight) : ""),
+                                   (o.feasibility ? " --feasibility --collision-weight " + format("%g", o.collision_weight) : "") +
+                                   (o.torque_weight > 0 ? " --torque-weight " + format("%g", o.torque_weight) : ""),
                                where, epochs, o.iso_weight, lt.seed, table, oracle, strip_note, codes, best_lines,
                                {std::begin(models.final_mse), std::end(models.final_mse)},
                                stage_rows + "| total | " + format("%.2f", since(t_start)) + " |\n"};

@@ -5,15 +5,16 @@
 // frame, metres), metrics.txt, a self-contained viewer.html (report/viewer_html.hpp: a 3-D view of
 // the human and the robot, orbit, play/scrub), robot.xml (the design's MJCF in metres with its link
 // volumes as collision capsules), qpos.csv (MuJoCo's qpos of robot.xml per frame: `frame`, then its
-// joints in file order, radians) and collisions.csv (per frame the smallest clearance of the checked
-// capsule pairs, mm; negative: penetration).
+// joints in file order, radians), collisions.csv (per frame the smallest clearance of the checked
+// capsule pairs, mm; negative: penetration) and tau.csv (the joint torques robot.xml's bodies need,
+// N·m, at the interior frames: central differences, gravity −9.81 along z; docs/dynamics.md).
 //  --robot FILE       a robot file (MJCF/URDF) curated in data/curation/<folder of FILE>.xml (or
 //                     --curation): scored as the design decode(encode(robot)), in metres
 //  --dataset-row ID   the row ID of data/robots_screw.csv (normalised units; --scale to view in metres)
 //  --humanoid         the 20-joint test humanoid of tests/support (no dataset needed)
 //  --avoid-collisions the collision-aware IK (docs/feasibility.md)
 // The last stdout line is "PA-MPJPE_mm=<v> MPJPE_mm=<v> N_tot=<n> frames=<n> collisions=<frames in
-// collision> min_clearance_mm=<v>".
+// collision> min_clearance_mm=<v> peak_torque_Nm=<v>".
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -86,8 +87,9 @@ int main(int argc, char** argv) {
   lego_examples::cli::Parser p("retarget_motion",
                                "Retargets a motion onto a robot and writes joints.csv, joi_human.csv, joi_robot.csv,\n"
                                "metrics.txt, viewer.html, robot.xml (MJCF with collision capsules), qpos.csv (its MuJoCo\n"
-                               "qpos per frame) and collisions.csv into --out; the last stdout line is \"PA-MPJPE_mm=<v>\n"
-                               "MPJPE_mm=<v> N_tot=<n> frames=<n> collisions=<n> min_clearance_mm=<v>\".",
+                               "qpos per frame), collisions.csv and tau.csv (joint torques, N·m) into --out; the last stdout\n"
+                               "line is \"PA-MPJPE_mm=<v> MPJPE_mm=<v> N_tot=<n> frames=<n> collisions=<n> min_clearance_mm=<v>\n"
+                               "peak_torque_Nm=<v>\".",
                                "(--robot FILE | --dataset-row ID | --humanoid) --motion FILE.bvh --out DIR [options]");
   p.value("--robot", robot_file, "FILE", "a robot file (MJCF/URDF), scored as the design decode(encode(robot)), in metres");
   p.value("--dataset-row", row, "ID", "the row ID of data/robots_screw.csv (normalised units; --scale for metres)");
@@ -185,6 +187,20 @@ int main(int argc, char** argv) {
     }
     write_file(out_dir + "/qpos.csv", qcsv);
     write_file(out_dir + "/collisions.csv", ccsv);
+    const kinematics::Model dynamic = design::design_dynamic_model(model, to_metres);
+    kinematics::Data dynamic_data(dynamic);
+    dynamics::TrajectoryTorques torques;
+    dynamics::trajectory_torques(dynamic, dynamic_data, r.joints, human.frame_time, dynamics::standard_gravity(), torques);
+    std::string tcsv = "frame";
+    for (int j : order) tcsv += "," + model.joint(j).name;
+    tcsv += "\n";
+    for (int k = 0; k < torques.num_samples(); ++k) {
+      tcsv += std::to_string(k + 1);
+      for (int j : order) tcsv += "," + format_number(torques.tau(j, k));
+      tcsv += "\n";
+    }
+    write_file(out_dir + "/tau.csv", tcsv);
+    const double peak_torque = n > 0 ? torques.peak.maxCoeff() : 0.0;
     const double min_clearance_mm = 1000 * to_metres * r.min_clearance();
     const double out_fps = 1 / human.frame_time;
     write_file(out_dir + "/viewer.html",
@@ -207,16 +223,16 @@ int main(int argc, char** argv) {
     m += "ik_unreachable=" + std::to_string(ik.count(kinematics::IkStatus::unreachable)) + "\n";
     m += "ik_iterations_per_frame=" + number(double(ik.iterations) / F) + "\n";
     m += std::string("avoid_collisions=") + (avoid ? "1" : "0") + "\ncollision_frames=" + std::to_string(r.collision_frames) +
-         "\nmin_clearance_mm=" + number(min_clearance_mm) + "\n";
+         "\nmin_clearance_mm=" + number(min_clearance_mm) + "\npeak_torque_Nm=" + number(peak_torque) + "\n";
     if (row.empty() || scale_override > 0)
       m += "ik_mean_max_target_error_mm=" + number(ik.mean_error * 1000) + "\n";
     else
       m += "ik_mean_max_target_error_normalised=" + number(ik.mean_error) + "\n";
     write_file(out_dir + "/metrics.txt", m);
     std::fputs(m.c_str(), stdout);
-    std::printf("PA-MPJPE_mm=%s MPJPE_mm=%s N_tot=%d frames=%d collisions=%d min_clearance_mm=%s\n",
+    std::printf("PA-MPJPE_mm=%s MPJPE_mm=%s N_tot=%d frames=%d collisions=%d min_clearance_mm=%s peak_torque_Nm=%s\n",
                 number(J.motions[0].pa_mpjpe_mm).c_str(), number(mpjpe).c_str(), design.n_tot, F, r.collision_frames,
-                number(min_clearance_mm).c_str());
+                number(min_clearance_mm).c_str(), number(peak_torque).c_str());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "retarget_motion: %s\n", e.what());
     return 1;

@@ -22,6 +22,8 @@ lego_add_test(test_lie)
 lego_add_test(test_kinematics)
 lego_add_test(test_kinematics_autodiff)
 lego_add_test(test_ik)
+# dynamics/: the double pendulum's textbook torques, power balance and the joint-space inertia.
+lego_add_test(test_dynamics)
 # nn/: finite differences; and PyTorch (tests/torch_reference.py), skipped when configuring found no
 # python3 that imports torch (LEGO_TORCH_PYTHON, top-level CMakeLists.txt).
 lego_add_test(test_nn)
@@ -46,6 +48,8 @@ find_package(Threads REQUIRED)
 lego_add_test(test_voo LIBS Threads::Threads)
 # opt/cmaes.hpp: CMA-ES against its textbook behaviour on standard functions and against uniform search.
 lego_add_test(test_cmaes LIBS Threads::Threads)
+# opt/pareto.hpp + report/pareto_svg.hpp: fronts and ranks against brute force and their definition.
+lego_add_test(test_pareto)
 lego_add_test(test_bvh)
 # retarget/ + pipeline/objective: own-motion recovery, the CMU motions' human side, objective threads;
 # retarget/skeleton.hpp: BVH naming families, map files, units (the shared motions renamed and
@@ -70,6 +74,14 @@ if(TARGET mujoco::mujoco)
   target_compile_definitions(test_mujoco_models PRIVATE LEGO_HAVE_MUJOCO=1)
 else()
   lego_add_test(test_mujoco_models)
+endif()
+# dynamics/rnea on the readers' masses against MuJoCo's inverse dynamics (random trees, primitive
+# geoms, the shared and wild robots); without MuJoCo only the random trees' read-back runs.
+if(TARGET mujoco::mujoco)
+  lego_add_test(test_dynamics_mujoco LIBS mujoco::mujoco)
+  target_compile_definitions(test_dynamics_mujoco PRIVATE LEGO_HAVE_MUJOCO=1)
+else()
+  lego_add_test(test_dynamics_mujoco)
 endif()
 # design/: screw and DH features, decoding, mirroring (round trips on synthetic and curated robots).
 lego_add_test(test_design)

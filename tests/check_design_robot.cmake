@@ -23,7 +23,7 @@ if(NOT out MATCHES "^J=[0-9.]+ PA-MPJPE_mm=[0-9.]+ N_tot=[0-9]+ evaluations=20 s
   message(FATAL_ERROR "unexpected last line: '${out}'")
 endif()
 expect_exit(0 "${EXE}" ${study} --threads 2 --out "${WORK_DIR}/two")
-set(files best.xml best.urdf viewer.html convergence.svg evaluations.csv report.md)
+set(files best.xml best.urdf viewer.html convergence.svg pareto.svg evaluations.csv report.md)
 foreach(f ${files})
   expect_file("${WORK_DIR}/one/${f}")
 endforeach()

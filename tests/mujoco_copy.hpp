@@ -7,6 +7,16 @@
 // body named "__frame_N" carrying the same pos/orientation/childclass, every body gets a unit
 // inertial, and autolimits is made explicit. URDF: links lose visual/collision (unit inertial),
 // joints keep origin/axis/parent/child/limit, plus a <mujoco><compiler fusestatic="false"/> block.
+// Masses::from_file (the dynamics comparison) keeps the file's mass properties instead of the unit
+// inertials: the <inertial> elements as written, the compiler's inertia settings, and, in the bodies
+// whose mass comes from their geoms (no <inertial> under inertiafromgeom="auto", every body under
+// "true"; a <frame>'s geoms belong to its body), the primitive geoms (mass-relevant attributes only;
+// a geom naming a mesh, an hfield or a plane dropped) and the default classes of geoms. A full
+// inertia tensor (MJCF fullinertia, URDF off-diagonal products) is written in its principal axes,
+// computed here (MJCF quat + diaginertia; URDF origin rpy turned by the axes, diagonal inertia):
+// MuJoCo 2.2.2's own diagonalisation (mju_eig3) stops at an absolute off-diagonal of 1e-12 and leaves
+// errors up to 3e-9 kg m² on the shared robots (alex's SpineYawLink), a million times the rounding.
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <initializer_list>
@@ -14,9 +24,13 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
+#include <Eigen/Eigenvalues>
+
 #include "lego/io/xml.hpp"
+#include "lego/lie/so3.hpp"
 
 namespace lego_test {
 
@@ -24,9 +38,13 @@ namespace xml = lego::io::xml;
 
 class MujocoCopy {
  public:
+  // What the copy's bodies weigh: a unit inertial each (kinematics only), or what the file says.
+  enum class Masses { unit, from_file };
+
   // The copy's text for the robot file at `path` (MJCF or URDF, by root element).
-  static std::string make(const std::string& path) {
+  static std::string make(const std::string& path, Masses masses = Masses::unit) {
     MujocoCopy c(path);
+    c.masses_ = masses;
     c.docs_.push_back(std::make_unique<xml::Document>(xml::load(path)));
     const xml::Element& root = c.docs_.back()->root();
     if (root.name() == "robot") c.urdf(root);
@@ -34,8 +52,8 @@ class MujocoCopy {
     return c.out_;
   }
   // Writes the copy of `path` to `out_path` and returns out_path.
-  static std::string write(const std::string& path, const std::string& out_path) {
-    const std::string text = make(path);
+  static std::string write(const std::string& path, const std::string& out_path, Masses masses = Masses::unit) {
+    const std::string text = make(path, masses);
     std::filesystem::create_directories(std::filesystem::path(out_path).parent_path());
     std::FILE* f = std::fopen(out_path.c_str(), "wb");
     if (!f) throw std::runtime_error("cannot write " + out_path);
@@ -84,11 +102,16 @@ class MujocoCopy {
   // ---- MJCF ----
   void mjcf(const xml::Element& root) {
     std::string angle = "degree", seq = "xyz", autolimits = "true";
+    // The inertia settings, merged over the <compiler> elements (from_file only).
+    const char* inertia_names[] = {"inertiafromgeom", "inertiagrouprange", "boundmass", "boundinertia", "balanceinertia",
+                                   "settotalmass"};
+    std::string inertia[6];
     each(root, [&](const xml::Element& c) {
       if (c.name() != "compiler") return;
       angle = std::string(c.value_or("angle", angle));
       seq = std::string(c.value_or("eulerseq", seq));
       autolimits = std::string(c.value_or("autolimits", autolimits));
+      for (int i = 0; i < 6; ++i) inertia[i] = std::string(c.value_or(inertia_names[i], inertia[i]));
     });
     out_ += "<mujoco";
     keep(root, {"model"});
@@ -96,7 +119,14 @@ class MujocoCopy {
     attr("angle", angle);
     attr("eulerseq", seq);
     attr("autolimits", autolimits);
-    attr("inertiafromgeom", "false");
+    if (masses_ == Masses::unit) {
+      attr("inertiafromgeom", "false");
+    } else {
+      inertia_from_geoms_ = inertia[0] != "false";
+      geoms_always_ = inertia[0] == "true";
+      for (int i = 0; i < 6; ++i)
+        if (!inertia[i].empty()) attr(inertia_names[i], inertia[i]);
+    }
     out_ += "/>\n";
     each(root, [&](const xml::Element& c) {
       if (c.name() == "default") defaults(c);
@@ -120,20 +150,154 @@ class MujocoCopy {
         out_ += "<joint";
         keep(c, {"type", "pos", "axis", "range", "limited", "ref"});
         out_ += "/>\n";
+      } else if (c.name() == "geom" && masses_ == Masses::from_file) {
+        out_ += "<geom";
+        keep_geom_attributes(c);
+        out_ += "/>\n";
       }
     });
     out_ += "</default>\n";
   }
-  void tree(const xml::Element& e) {
+  static std::string num(double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.17g", v);
+    return buf;
+  }
+  static std::string nums(std::initializer_list<double> v) {
+    std::string out;
+    for (double x : v) out += (out.empty() ? "" : " ") + num(x);
+    return out;
+  }
+  // The principal axes R (a rotation) and moments d of the symmetric I = R diag(d) Rᵀ, turned after
+  // `frame` by the signed permutation of the axes that keeps frame·R furthest from the roll-pitch-yaw
+  // singularity (|pitch| = 90°).
+  static std::pair<Eigen::Matrix3d, Eigen::Vector3d> principal_axes(const Eigen::Matrix3d& I,
+                                                                    const Eigen::Matrix3d& frame = Eigen::Matrix3d::Identity()) {
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(I);
+    const Eigen::Matrix3d V = eig.eigenvectors();
+    const Eigen::Vector3d d = eig.eigenvalues();
+    std::pair<Eigen::Matrix3d, Eigen::Vector3d> best;
+    double best_pitch = 2;
+    const int perms[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
+    for (const auto& p : perms)
+      for (int signs = 0; signs < 8; ++signs) {
+        Eigen::Matrix3d R;
+        Eigen::Vector3d m;
+        for (int c = 0; c < 3; ++c) {
+          R.col(c) = ((signs >> c) & 1 ? -1.0 : 1.0) * V.col(p[c]);
+          m[c] = d[p[c]];
+        }
+        if (R.determinant() < 0) continue;
+        const double pitch = std::abs((frame * R)(2, 0));
+        if (pitch < best_pitch) best_pitch = pitch, best = {R, m};
+      }
+    return best;
+  }
+  // <inertial> of an MJCF body: as written, or a fullinertia in principal axes (see the top).
+  void mjcf_inertial(const xml::Element& k) {
+    out_ += "<inertial";
+    const xml::Attribute* full = k.attribute("fullinertia");
+    if (!full) {
+      keep(k, {"pos", "quat", "axisangle", "euler", "xyaxes", "zaxis", "mass", "diaginertia"});
+    } else {
+      keep(k, {"pos", "mass"});
+      double f[6];  // ixx iyy izz ixy ixz iyz
+      k.numbers(*full, f, 6);
+      Eigen::Matrix3d I;
+      I << f[0], f[3], f[4], f[3], f[1], f[5], f[4], f[5], f[2];
+      const auto [R, m] = principal_axes(I);
+      const Eigen::Quaterniond q(R);
+      attr("quat", nums({q.w(), q.x(), q.y(), q.z()}));
+      attr("diaginertia", nums({m[0], m[1], m[2]}));
+    }
+    out_ += "/>\n";
+  }
+  // <inertial> of a URDF link: as written, or with a full tensor in principal axes (see the top).
+  void urdf_inertial(const xml::Element& in) {
+    out_ += "<inertial>";
+    const xml::Element* origin = in.child("origin");
+    const xml::Element* inertia = in.child("inertia");
+    double v[6] = {0, 0, 0, 0, 0, 0};  // ixx ixy ixz iyy iyz izz
+    const char* names[6] = {"ixx", "ixy", "ixz", "iyy", "iyz", "izz"};
+    if (inertia)
+      for (int i = 0; i < 6; ++i) v[i] = inertia->number_or(names[i], 0);
+    if (const xml::Element* mass = in.child("mass")) {
+      out_ += "<mass";
+      keep(*mass, {"value"});
+      out_ += "/>";
+    }
+    if (!inertia || (v[1] == 0 && v[2] == 0 && v[4] == 0)) {
+      if (origin) {
+        out_ += "<origin";
+        keep(*origin, {"xyz", "rpy"});
+        out_ += "/>";
+      }
+      if (inertia) {
+        out_ += "<inertia";
+        keep(*inertia, {"ixx", "ixy", "ixz", "iyy", "iyz", "izz"});
+        out_ += "/>";
+      }
+    } else {
+      double rpy[3] = {0, 0, 0};
+      if (origin)
+        if (const xml::Attribute* a = origin->attribute("rpy")) origin->numbers(*a, rpy, 3);
+      const Eigen::Matrix3d frame = lego::rotation_from_rpy(rpy[0], rpy[1], rpy[2]);
+      Eigen::Matrix3d I;
+      I << v[0], v[1], v[2], v[1], v[3], v[4], v[2], v[4], v[5];
+      const auto [R, m] = principal_axes(I, frame);
+      const Eigen::Matrix3d F = frame * R;  // = Rz(yaw) Ry(pitch) Rx(roll)
+      out_ += "<origin";
+      if (origin) keep(*origin, {"xyz"});
+      attr("rpy", nums({std::atan2(F(2, 1), F(2, 2)), std::atan2(-F(2, 0), std::hypot(F(2, 1), F(2, 2))),
+                        std::atan2(F(1, 0), F(0, 0))}));
+      out_ += "/><inertia";
+      attr("ixx", num(m[0]));
+      attr("ixy", "0");
+      attr("ixz", "0");
+      attr("iyy", num(m[1]));
+      attr("iyz", "0");
+      attr("izz", num(m[2]));
+      out_ += "/>";
+    }
+    out_ += "</inertial>";
+  }
+
+  // What decides a geom's mass and where it sits.
+  void keep_geom_attributes(const xml::Element& g) {
+    keep(g, {"type", "size", "pos", "quat", "axisangle", "euler", "xyaxes", "zaxis", "fromto", "density", "mass", "group"});
+  }
+  static bool primitive(const xml::Element& g) {
+    const std::string_view type = g.value_or("type", "");
+    return !g.attribute("mesh") && type != "mesh" && type != "hfield" && type != "plane";
+  }
+  // The children of e (a body, frame or worldbody); `weigh_geoms`: e is, or is a frame inside, a body
+  // whose mass comes from its geoms (from_file only).
+  void tree(const xml::Element& e, bool weigh_geoms = false) {
     each(e, [&](const xml::Element& c) {
       if (c.name() == "body" || c.name() == "frame") {
         out_ += "<body";
         if (c.name() == "frame") attr("name", "__frame_" + std::to_string(frames_++));
         else keep(c, {"name"});
         keep(c, {"pos", "quat", "axisangle", "euler", "xyaxes", "zaxis", "childclass"});
-        out_ += ">\n<inertial pos=\"0 0 0\" mass=\"1\" diaginertia=\"1 1 1\"/>\n";
-        tree(c);
+        out_ += ">\n";
+        bool has_inertial = false;
+        if (masses_ == Masses::unit) {
+          out_ += "<inertial pos=\"0 0 0\" mass=\"1\" diaginertia=\"1 1 1\"/>\n";
+        } else if (c.name() == "body") {
+          each(c, [&](const xml::Element& k) {
+            if (k.name() != "inertial") return;
+            has_inertial = true;
+            mjcf_inertial(k);
+          });
+        }
+        const bool own_geoms = masses_ == Masses::from_file && (geoms_always_ || (!has_inertial && inertia_from_geoms_));
+        tree(c, c.name() == "frame" ? weigh_geoms : own_geoms);
         out_ += "</body>\n";
+      } else if (c.name() == "geom" && weigh_geoms && primitive(c)) {
+        out_ += "<geom";
+        keep(c, {"class"});
+        keep_geom_attributes(c);
+        out_ += "/>\n";
       } else if (c.name() == "joint") {
         out_ += "<joint";
         keep(c, {"name", "class", "type", "pos", "axis", "range", "limited", "ref"});
@@ -155,8 +319,14 @@ class MujocoCopy {
       if (c.name() == "link") {
         out_ += "<link";
         keep(c, {"name"});
-        out_ += "><inertial><origin xyz=\"0 0 0\" rpy=\"0 0 0\"/><mass value=\"1\"/>"
-                "<inertia ixx=\"1\" ixy=\"0\" ixz=\"0\" iyy=\"1\" iyz=\"0\" izz=\"1\"/></inertial></link>\n";
+        out_ += ">";
+        if (masses_ == Masses::unit) {
+          out_ += "<inertial><origin xyz=\"0 0 0\" rpy=\"0 0 0\"/><mass value=\"1\"/>"
+                  "<inertia ixx=\"1\" ixy=\"0\" ixz=\"0\" iyy=\"1\" iyz=\"0\" izz=\"1\"/></inertial>";
+        } else if (const xml::Element* in = c.child("inertial")) {
+          urdf_inertial(*in);
+        }
+        out_ += "</link>\n";
       } else if (c.name() == "joint") {
         out_ += "<joint";
         keep(c, {"name", "type"});
@@ -181,6 +351,9 @@ class MujocoCopy {
   std::vector<std::unique_ptr<xml::Document>> docs_;
   std::string out_;
   int frames_ = 0;
+  Masses masses_ = Masses::unit;
+  bool inertia_from_geoms_ = true;  // the compiler's inertiafromgeom is not "false"
+  bool geoms_always_ = false;       // it is "true"
 };
 
 }  // namespace lego_test

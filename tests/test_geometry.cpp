@@ -9,6 +9,7 @@
 #include <cmath>
 #include <array>
 #include <limits>
+#include <memory>
 #include <set>
 #include <string>
 #include <vector>
@@ -355,5 +356,23 @@ BOOST_AUTO_TEST_CASE(collision_aware_ik_keeps_the_margin) {
   BOOST_TEST((ra.status == lego::kinematics::IkStatus::converged));
   BOOST_TEST((rb.status == lego::kinematics::IkStatus::converged));
   BOOST_TEST((a - b).norm() < 1e-9);
+}
+// A solid capsule's mass properties: MuJoCo 2.2.2's own numbers for a capsule geom of radius 0.1 m
+// and length 0.6 m at 1000 kg/m³ (mj_loadXML, body_mass and body_inertia), and a sphere's 2/5 m r².
+BOOST_AUTO_TEST_CASE(capsule_mass_properties) {
+  const auto I = lego::geometry::capsule_inertia<double>({V(0, 0, 0), V(0, 0, 0.6), 0.1}, 1000);
+  BOOST_TEST(I.mass == 23.038346126325152, boost::test_tools::tolerance(1e-14));
+  BOOST_TEST((I.com - V(0, 0, 0.3)).norm() < 1e-16);
+  BOOST_TEST(I.rotational(0, 0) == 1.1006046263076243, boost::test_tools::tolerance(1e-14));
+  BOOST_TEST(I.rotational(1, 1) == 1.1006046263076243, boost::test_tools::tolerance(1e-14));
+  BOOST_TEST(I.rotational(2, 2) == 0.11100294042683936, boost::test_tools::tolerance(1e-14));
+  BOOST_TEST(std::abs(I.rotational(0, 1)) + std::abs(I.rotational(0, 2)) + std::abs(I.rotational(1, 2)) < 1e-18);
+  const auto ball = lego::geometry::capsule_inertia<double>({V(1, 2, 3), V(1, 2, 3), 0.1}, 1000);
+  BOOST_TEST(ball.mass == 4.1887902047863914, boost::test_tools::tolerance(1e-14));
+  BOOST_TEST((ball.rotational - 0.4 * ball.mass * 0.01 * Eigen::Matrix3d::Identity()).norm() < 1e-16);
+  // Turned onto another axis, the same body.
+  const Eigen::Matrix3d R = lego::testing::random_rotation(*std::make_unique<lego::Rng>(9));
+  const auto turned = lego::geometry::capsule_inertia<double>({V::Zero(), R * V(0, 0, 0.6), 0.1}, 1000);
+  BOOST_TEST((turned.rotational - R * I.rotational * R.transpose()).norm() < 1e-14);
 }
 }  // namespace capsule_cases

@@ -278,3 +278,160 @@ BOOST_AUTO_TEST_CASE(errors_name_the_line) {
   const auto e5 = error_of("<mujoco><worldbody><body><joint range='1 -1' limited='true'/></body></worldbody></mujoco>");
   BOOST_TEST(e5.message().find("lower <= upper") != std::string::npos);
 }
+
+// Mass properties (Model::inertias): <inertial> in every form, lumping, MuJoCo's inertiafromgeom
+// rules for primitive geoms against hand-computed values, and the errors of bad values.
+namespace inertial_cases {
+
+using lego::kinematics::Inertia;
+
+// The inertia the Model's joint `name` carries.
+Inertia of(const Robot& r, const std::string& name) {
+  const int j = r.model.find_joint(name);
+  BOOST_TEST_REQUIRE(j >= 0);
+  return r.model.inertia(j);
+}
+Robot body_with(const std::string& inside, const std::string& compiler = "", const std::string& body = "") {
+  return parse_mjcf("<mujoco>" + compiler + "<worldbody><body name='b' " + body + "><joint name='j'/>" + inside +
+                        "</body></worldbody></mujoco>",
+                    "inertial.xml");
+}
+
+BOOST_AUTO_TEST_CASE(diaginertia_in_a_rotated_frame) {
+  // Body at (1, 2, 3) turned 90° about x; inertial at (0.1, 0, 0) in it, its axes turned 90° about z.
+  const Robot r = body_with("<inertial pos='0.1 0 0' quat='0.7071067811865476 0 0 0.7071067811865476' mass='2' "
+                            "diaginertia='1 2 3'/>",
+                            "", "pos='1 2 3' euler='90 0 0'");
+  const Inertia I = of(r, "j");
+  BOOST_TEST(I.mass == 2.0);
+  BOOST_TEST((I.com - Vector3d(1.1, 2, 3)).norm() < tol);
+  // Rz(90) diag(1, 2, 3) Rz(90)ᵀ = diag(2, 1, 3); then Rx(90): y → z, z → −y: diag(2, 3, 1).
+  BOOST_TEST((I.rotational - Vector3d(2, 3, 1).asDiagonal().toDenseMatrix()).norm() < 1e-12);
+  // The same with the inertial's orientation as euler in degrees (the compiler's default).
+  const Robot e = body_with("<inertial pos='0.1 0 0' euler='0 0 90' mass='2' diaginertia='1 2 3'/>", "",
+                            "pos='1 2 3' euler='90 0 0'");
+  BOOST_TEST((of(e, "j").rotational - I.rotational).norm() < 1e-12);
+}
+
+BOOST_AUTO_TEST_CASE(fullinertia_is_xx_yy_zz_xy_xz_yz_in_the_body_frame) {
+  const Robot r = body_with("<inertial pos='0 0 0' mass='1' fullinertia='1 2 3 0.1 0.2 0.3'/>", "<compiler angle='radian'/>",
+                            "euler='0 0 0.4'");
+  Matrix3d local;
+  local << 1, 0.1, 0.2, 0.1, 2, 0.3, 0.2, 0.3, 3;
+  const Matrix3d R = AngleAxisd(0.4, Vector3d::UnitZ()).toRotationMatrix();
+  BOOST_TEST((of(r, "j").rotational - R * local * R.transpose()).norm() < 1e-12);
+  // No orientation with fullinertia, and not both tensors.
+  BOOST_CHECK_THROW(body_with("<inertial pos='0 0 0' mass='1' quat='1 0 0 0' fullinertia='1 2 3 0 0 0'/>"), lego::ParseError);
+  BOOST_CHECK_THROW(body_with("<inertial pos='0 0 0' mass='1' diaginertia='1 1 1' fullinertia='1 2 3 0 0 0'/>"),
+                    lego::ParseError);
+}
+
+BOOST_AUTO_TEST_CASE(fixed_children_are_lumped_into_the_carrier) {
+  // Two point masses (zero rotational inertia) 1 kg at x = 0 and 3 kg at x = 1 (a fixed child):
+  // 4 kg at x = 0.75, I_yy = I_zz = 1·0.75² + 3·0.25² = 0.75, I_xx = 0.
+  const Robot r = parse_mjcf(R"(<mujoco><worldbody>
+      <body name='base'><inertial pos='5 5 5' mass='9' diaginertia='1 1 1'/>
+        <body name='arm'><joint name='j'/><inertial pos='0 0 0' mass='1' diaginertia='0 0 0'/>
+          <body name='tool' pos='1 0 0'><inertial pos='0 0 0' mass='3' diaginertia='0 0 0'/></body>
+        </body>
+        <body name='wrist' pos='0 1 0'><joint name='w1'/><joint name='w2' axis='1 0 0'/>
+          <inertial pos='0 0 0' mass='0.5' diaginertia='0.1 0.2 0.25'/></body>
+      </body></worldbody></mujoco>)",
+                             "lump.xml");
+  const Inertia I = of(r, "j");
+  BOOST_TEST(I.mass == 4.0);
+  BOOST_TEST((I.com - Vector3d(0.75, 0, 0)).norm() < tol);
+  BOOST_TEST((I.rotational - Vector3d(0, 0.75, 0.75).asDiagonal().toDenseMatrix()).norm() < tol);
+  // A body with two joints: the last carries it, the first moves a massless body.
+  BOOST_TEST(of(r, "w1").mass == 0.0);
+  BOOST_TEST(of(r, "w2").mass == 0.5);
+  // The base (fixed to the world) carries no joint: its 9 kg drop out.
+  double total = 0;
+  for (const Inertia& J : r.model.inertias()) total += J.mass;
+  BOOST_TEST(total == 4.5);
+}
+
+BOOST_AUTO_TEST_CASE(inertiafromgeom_box_sphere_capsule) {
+  const double pi = lego::ScalarTraits<double>::pi();
+  // Box of half-extents 0.1 0.2 0.3, density 1000: m = 8·0.006·1000 = 48, I_xx = m(b² + c²)/3.
+  const Inertia box = of(body_with("<geom type='box' size='0.1 0.2 0.3' pos='0 0 1'/>"), "j");
+  BOOST_TEST(std::abs(box.mass - 48.0) < 1e-12);
+  BOOST_TEST((box.com - Vector3d(0, 0, 1)).norm() < tol);
+  BOOST_TEST((box.rotational - Vector3d(48 * 0.13 / 3, 48 * 0.10 / 3, 48 * 0.05 / 3).asDiagonal().toDenseMatrix()).norm() < 1e-12);
+  // Sphere r = 0.1 with density 500 (from a default class): m = 4/3 π r³ ρ, I = 2/5 m r².
+  const Robot s = parse_mjcf("<mujoco><default><default class='light'><geom density='500'/></default></default>"
+                             "<worldbody><body><joint name='j'/><geom class='light' size='0.1'/></body></worldbody></mujoco>",
+                             "sphere.xml");
+  const double ms = 4.0 / 3 * pi * 1e-3 * 500;
+  BOOST_TEST(std::abs(of(s, "j").mass - ms) < 1e-12);
+  BOOST_TEST((of(s, "j").rotational - (0.4 * ms * 0.01) * Matrix3d::Identity()).norm() < 1e-14);
+  // Capsule r = 0.1, cylinder length h = 0.4 along x (fromto), density 1000: a cylinder and two
+  // hemispheres, each hemisphere 83/320 m r² about its own centroid, 3r/8 from its flat face.
+  const Inertia cap = of(body_with("<geom type='capsule' fromto='-0.2 0 0 0.2 0 0' size='0.1'/>"), "j");
+  const double r = 0.1, h = 0.4, mc = pi * r * r * h * 1000, mh = 2.0 / 3 * pi * r * r * r * 1000;
+  const double d = h / 2 + 3 * r / 8;
+  const double axial = mc * r * r / 2 + 2 * mh * 2 * r * r / 5;
+  const double across = mc * (3 * r * r + h * h) / 12 + 2 * mh * (83.0 / 320 * r * r + d * d);
+  BOOST_TEST(std::abs(cap.mass - (mc + 2 * mh)) < 1e-12);
+  BOOST_TEST((cap.rotational - Vector3d(axial, across, across).asDiagonal().toDenseMatrix()).norm() < 1e-13);
+  // MuJoCo 2.2.2 (body_mass, body_inertia) on the same capsule along z.
+  BOOST_TEST(std::abs(cap.mass - 16.7551608191456) < 1e-12);
+  BOOST_TEST(std::abs(across - 0.446106156809751) < 1e-13);
+  BOOST_TEST(std::abs(axial - 0.0795870138909414) < 1e-13);
+}
+
+BOOST_AUTO_TEST_CASE(inertiafromgeom_rules) {
+  // mass overrides density; a geom outside inertiagrouprange and a plane weigh nothing.
+  const Inertia m = of(body_with("<geom type='box' size='1 1 1' mass='2'/><geom type='sphere' size='1' group='4'/>",
+                                 "<compiler inertiagrouprange='0 3'/>"),
+                       "j");
+  BOOST_TEST(m.mass == 2.0);
+  BOOST_TEST((m.rotational - (2.0 * 2 / 3) * Matrix3d::Identity()).norm() < 1e-14);
+  // An <inertial> wins over the geoms under "auto", the geoms win under "true", none under "false".
+  const std::string both = "<inertial pos='0 0 0' mass='3' diaginertia='1 1 1'/><geom type='box' size='1 1 1' mass='2'/>";
+  BOOST_TEST(of(body_with(both), "j").mass == 3.0);
+  BOOST_TEST(of(body_with(both, "<compiler inertiafromgeom='true'/>"), "j").mass == 2.0);
+  BOOST_TEST(of(body_with("<geom type='box' size='1 1 1'/>", "<compiler inertiafromgeom='false'/>"), "j").mass == 0.0);
+  // Geoms inside a <frame> are the body's, placed by the frame.
+  const Inertia f = of(body_with("<frame pos='0 0 2'><geom type='sphere' size='0.1' mass='1'/></frame>"), "j");
+  BOOST_TEST((f.com - Vector3d(0, 0, 2)).norm() < tol);
+  // A mesh's mass cannot be known: the body is massless, and Robot::warnings says so.
+  const Robot mesh = body_with("<geom type='mesh' mesh='arm'/><geom type='box' size='1 1 1'/>");
+  BOOST_TEST(of(mesh, "j").mass == 0.0);
+  BOOST_TEST_REQUIRE(mesh.warnings.size() == 1u);
+  BOOST_TEST(mesh.warnings[0].find("inertial.xml:1: body 'b' is massless") == 0u);
+  // ... unless the mesh weighs nothing anyway (density 0: a visual geom).
+  BOOST_TEST(body_with("<geom type='mesh' mesh='arm' density='0'/>").warnings.empty());
+  // boundmass and settotalmass.
+  BOOST_TEST(of(body_with("", "<compiler boundmass='0.25'/>"), "j").mass == 0.25);
+  const Robot total = body_with("<geom type='box' size='1 1 1' mass='2'/>", "<compiler settotalmass='5'/>");
+  BOOST_TEST(std::abs(of(total, "j").mass - 5) < 1e-12);
+}
+
+BOOST_AUTO_TEST_CASE(bad_mass_properties_name_the_line) {
+  const auto where = [](const std::string& inside, const std::string& what) {
+    const auto e = error_of("<mujoco><worldbody><body><joint/>\n" + inside + "</body></worldbody></mujoco>");
+    BOOST_TEST(e.line() == 2u, inside);
+    BOOST_TEST(e.message().find(what) != std::string::npos, e.message());
+  };
+  where("<inertial pos='0 0 0' mass='-1' diaginertia='1 1 1'/>", "expected a mass >= 0");
+  where("<inertial pos='0 0 0' mass='nan' diaginertia='1 1 1'/>", "'mass' of <inertial>");
+  where("<inertial pos='0 0 0' mass='1' diaginertia='1 1'/>", "expected 3 numbers");
+  where("<inertial pos='0 0 0' mass='1' diaginertia='1 -1 1'/>", "principal moments >= 0");
+  where("<inertial pos='0 0 0' mass='1' fullinertia='1 1 1 0 0'/>", "expected 6 numbers");
+  where("<inertial mass='1' diaginertia='1 1 1'/>", "expected a 'pos' attribute");
+  where("<inertial pos='0 0 0' diaginertia='1 1 1'/>", "expected a 'mass' attribute");
+  where("<inertial pos='0 0 0' mass='1'/><inertial pos='0 0 0' mass='1'/>", "at most one <inertial>");
+  where("<geom type='box' size='1 1 inf'/>", "'size' of <geom>");
+  where("<geom type='box' size='1 1'/>", "expected 3 positive size values for a box geom");
+  where("<geom type='cone' size='1'/>", "unknown geom type 'cone'");
+  where("<geom size='1' density='-5'/>", "expected a density >= 0");
+  where("<geom size='1' mass='-5'/>", "expected a mass >= 0");
+  where("<geom type='sphere' fromto='0 0 0 1 0 0' size='1'/>", "fromto only on a capsule");
+  where("<geom type='capsule' fromto='0 0 0 0 0 0' size='1'/>", "two distinct points");
+  const auto c = error_of("<mujoco>\n<compiler inertiafromgeom='maybe'/><worldbody><body/></worldbody></mujoco>");
+  BOOST_TEST(c.line() == 2u);
+  BOOST_TEST(c.message().find("expected 'true', 'false' or 'auto'") != std::string::npos);
+}
+
+}  // namespace inertial_cases

@@ -25,6 +25,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <iostream>
 #include <iterator>
 #include <set>
 #include <sstream>
@@ -959,3 +960,102 @@ BOOST_AUTO_TEST_CASE(self_collision_agrees_with_mujoco) {
 #endif
 }
 }  // namespace collision_cases
+
+// Dynamics of designs with MuJoCo as the referee: design_dynamic_model's masses, centres of mass and
+// inertias are those MuJoCo computes from design_mjcf's geoms (the file forced to inertiafromgeom;
+// MuJoCo diagonalises each body's inertia to an absolute 1e-12 in each step, 1e-10 kg·m² here), and the torques along a
+// retargeted motion (central differences at the frame rate, gravity −9.81 along z, no damping or
+// armature) are mj_inverse's on the file as written to 1e-9 relative (to max(1 N·m, |τ|∞)).
+namespace dynamics_cases {
+#ifdef LEGO_HAVE_MUJOCO
+mjModel* load_text(const std::string& text, const std::string& name) {
+  const fs::path path = fs::temp_directory_path() / ("lego_test_dynamics_" + name + ".xml");
+  std::ofstream(path) << text;
+  char error[1000] = "";
+  mjModel* m = mj_loadXML(path.string().c_str(), nullptr, error, sizeof error);
+  fs::remove(path);
+  BOOST_TEST_REQUIRE(m != nullptr, "mj_loadXML: " << error);
+  return m;
+}
+#endif
+
+BOOST_AUTO_TEST_CASE(design_torques_agree_with_mujoco) {
+#ifdef LEGO_HAVE_MUJOCO
+  const io::CsvTable t = dataset();
+  const retarget::HumanMotion dance = pipeline::load_motion_file(std::string(LEGO_SOURCE_DIR) + "/data/motions/18_15_joi.csv");
+  double worst_mass = 0, worst_inertia = 0, worst_tau = 0;
+  int frames = 0;
+  for (Eigen::Index row = 0; row < t.values.rows(); row += 4) {
+    const std::string id = t.ids[std::size_t(row)];
+    const design::DecodedDesign d = design::decode_screw(Eigen::VectorXd(t.values.row(row).transpose()));
+    const double scale = report::base_to_neck_scale(d.model, 0.124);
+    const kinematics::Model dyn = design::design_dynamic_model(d.model, scale);
+    std::string text = report::design_mjcf(d.model, id, scale);
+    const std::string compiler = "<compiler angle=\"radian\"";
+    BOOST_TEST_REQUIRE(text.find(compiler) != std::string::npos);
+    std::string from_geoms = text;
+    from_geoms.replace(from_geoms.find(compiler), compiler.size(), compiler + " inertiafromgeom=\"true\"");
+    mjModel* g = load_text(from_geoms, id + "_geoms");
+    mjData* gd = mj_makeData(g);
+    mj_kinematics(g, gd);
+    for (int j = 0; j < dyn.num_joints(); ++j) {
+      const int b = mj_name2id(g, mjOBJ_BODY, dyn.joint(j).name.c_str());
+      BOOST_TEST_REQUIRE(b > 0);
+      const kinematics::Inertia& I = dyn.inertia(j);
+      Eigen::Matrix3d R;
+      for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c) R(r, c) = gd->ximat[9 * b + 3 * r + c];
+      const Eigen::Matrix3d Iw = R * Eigen::Vector3d(g->body_inertia[3 * b], g->body_inertia[3 * b + 1], g->body_inertia[3 * b + 2]).asDiagonal() * R.transpose();
+      const Eigen::Vector3d com(gd->xipos[3 * b], gd->xipos[3 * b + 1], gd->xipos[3 * b + 2]);
+      worst_mass = std::max({worst_mass, std::abs(I.mass - g->body_mass[b]) / I.mass, (I.com - com).norm() / 0.124});
+      worst_inertia = std::max(worst_inertia, (I.rotational - Iw).cwiseAbs().maxCoeff());
+    }
+    mj_deleteData(gd);
+    mj_deleteModel(g);
+
+    mjModel* m = load_text(text, id);
+    m->opt.gravity[0] = m->opt.gravity[1] = 0;
+    m->opt.gravity[2] = -9.81;
+    m->opt.disableflags |= mjDSBL_PASSIVE | mjDSBL_CONSTRAINT;
+    mjData* md = mj_makeData(m);
+    retarget::RetargetWorkspace ws(d.model);
+    retarget::RetargetResult r;
+    retarget::retarget(d.model, ws, dance, r);
+    kinematics::Data data(dyn);
+    dynamics::TrajectoryTorques tt;
+    dynamics::trajectory_torques(dyn, data, r.joints, dance.frame_time, dynamics::standard_gravity(), tt);
+    BOOST_TEST_REQUIRE(tt.num_samples() == r.num_frames() - 2);
+    std::vector<int> dof(std::size_t(dyn.num_joints())), adr(dof.size());
+    for (int j = 0; j < dyn.num_joints(); ++j) {
+      const int id_j = mj_name2id(m, mjOBJ_JOINT, dyn.joint(j).name.c_str());
+      dof[std::size_t(j)] = m->jnt_dofadr[id_j];
+      adr[std::size_t(j)] = m->jnt_qposadr[id_j];
+    }
+    const double h = dance.frame_time;
+    for (int k = 0; k < tt.num_samples(); ++k) {
+      for (int j = 0; j < dyn.num_joints(); ++j) {
+        const double a = r.joints(j, k), b = r.joints(j, k + 1), c = r.joints(j, k + 2);
+        md->qpos[adr[std::size_t(j)]] = b;
+        md->qvel[dof[std::size_t(j)]] = (c - a) / (2 * h);
+        md->qacc[dof[std::size_t(j)]] = (c - 2 * b + a) / (h * h);
+      }
+      mj_inverse(m, md);
+      double scale_tau = 1;
+      for (int j = 0; j < dyn.num_joints(); ++j) scale_tau = std::max(scale_tau, std::abs(tt.tau(j, k)));
+      for (int j = 0; j < dyn.num_joints(); ++j)
+        worst_tau = std::max(worst_tau, std::abs(tt.tau(j, k) - md->qfrc_inverse[dof[std::size_t(j)]]) / scale_tau);
+      ++frames;
+    }
+    mj_deleteData(md);
+    mj_deleteModel(m);
+  }
+  BOOST_TEST(worst_mass < 1e-12);
+  BOOST_TEST(worst_inertia < 1e-10);  // of inertias up to 1e-4 kg m2: MuJoCo's diagonalisation, not lego's formula
+  BOOST_TEST(worst_tau < 1e-9);
+  BOOST_TEST_MESSAGE("design dynamics vs MuJoCo: masses and centres " << worst_mass << " relative, inertias " << worst_inertia
+                     << " kg m2, torques " << worst_tau << " relative over " << frames << " frames");
+#else
+  BOOST_TEST_MESSAGE("MuJoCo not found: the dynamics referee is skipped");
+#endif
+}
+}  // namespace dynamics_cases

@@ -23,6 +23,7 @@
 #include "lego/design/decode.hpp"
 #include "lego/design/screw_features.hpp"
 #include "lego/io/bvh.hpp"
+#include "lego/pipeline/motion_file.hpp"
 #include "lego/pipeline/objective.hpp"
 #include "lego/retarget/human.hpp"
 #include "lego/retarget/retarget.hpp"
@@ -518,6 +519,43 @@ BOOST_AUTO_TEST_CASE(design_vector_overload_reports_failures_as_infinity) {
   BOOST_TEST(J.n_tot == d.n_tot);
 }
 
+// The torque term: computing torques leaves J as it was at λ_τ = 0 (bit for bit), each motion's peak
+// is the largest |τ| of trajectory_torques on the design's body at the stated size, and λ_τ adds
+// λ_τ · Σ peaks; a bigger robot needs more torque (mass ∝ L³, lever ∝ L).
+BOOST_AUTO_TEST_CASE(torque_term) {
+  std::vector<retarget::HumanMotion> motions;
+  for (const char* id : {"141_16", "18_15"})
+    motions.push_back(pipeline::load_motion_file(std::string(LEGO_SOURCE_DIR) + "/data/motions/" + id + "_joi.csv"));
+  const kinematics::Model model = testing::humanoid_upper_body();
+  pipeline::ObjectiveWorkspace ws;
+  const auto plain = pipeline::objective(model, 20, motions, ws);
+  pipeline::ObjectiveOptions o;
+  o.torques = true;
+  const auto with = pipeline::objective(model, 20, motions, ws, o);
+  BOOST_TEST(with.value == plain.value);
+  BOOST_TEST(with.peak_torque > 0.0);
+  double sum = 0;
+  for (std::size_t m = 0; m < motions.size(); ++m) {
+    const kinematics::Model body = design::design_dynamic_model(model, 0.124 / design::base_to_neck_length(model));
+    kinematics::Data data(body);
+    dynamics::TrajectoryTorques t;
+    dynamics::trajectory_torques(body, data, ws.results[m].joints, motions[m].frame_time, dynamics::standard_gravity(), t);
+    BOOST_TEST(with.motions[m].peak_torque == t.peak.maxCoeff());
+    BOOST_TEST(with.motions[m].peak_torque == t.tau.row(with.motions[m].peak_torque_joint).cwiseAbs().maxCoeff());
+    sum += t.peak.maxCoeff();
+  }
+  BOOST_TEST(with.peak_torque == sum, boost::test_tools::tolerance(1e-14));
+  o.lambda_torque = 10;
+  const auto weighted = pipeline::objective(model, 20, motions, ws, o);
+  BOOST_TEST(weighted.value == plain.value + 10 * sum, boost::test_tools::tolerance(1e-12));
+  o.lambda_torque = 0;
+  o.torque_base_to_neck = 0.5;
+  BOOST_TEST(pipeline::objective(model, 20, motions, ws, o).peak_torque > 10 * with.peak_torque);  // (0.5 / 0.124)^4 ≈ 264
+  pipeline::ObjectiveOptions bad;
+  bad.lambda_torque = 1;  // without torques
+  BOOST_CHECK_THROW(pipeline::objective(model, 20, motions, ws, bad), InvalidArgument);
+}
+
 BOOST_AUTO_TEST_SUITE_END()
 
 BOOST_AUTO_TEST_SUITE(degenerate_designs)
@@ -582,12 +620,12 @@ BOOST_AUTO_TEST_CASE(retarget_motion_humanoid_on_the_wave) {
   std::string last = text.substr(0, text.size() - 1);
   last = last.substr(last.find_last_of('\n') + 1);
   std::smatch m;
-  BOOST_REQUIRE(std::regex_match(last, m, std::regex(R"(PA-MPJPE_mm=([0-9.]+) MPJPE_mm=([0-9.]+) N_tot=20 frames=74 collisions=[0-9]+ min_clearance_mm=-?[0-9.e+-]+)")));
+  BOOST_REQUIRE(std::regex_match(last, m, std::regex(R"(PA-MPJPE_mm=([0-9.]+) MPJPE_mm=([0-9.]+) N_tot=20 frames=74 collisions=[0-9]+ min_clearance_mm=-?[0-9.e+-]+ peak_torque_Nm=[0-9.e+-]+)")));
   // Same PA-MPJPE as the library computes.
   pipeline::ObjectiveWorkspace ws;
   const auto J = pipeline::objective(testing::humanoid_upper_body(), 20, real_motions()[0], ws);
   BOOST_TEST(std::stod(m[1].str()) == J.motions[0].pa_mpjpe_mm, boost::test_tools::tolerance(1e-5));
-  for (const char* f : {"joints.csv", "joi_human.csv", "joi_robot.csv", "metrics.txt", "viewer.html", "robot.xml", "qpos.csv", "collisions.csv"})
+  for (const char* f : {"joints.csv", "joi_human.csv", "joi_robot.csv", "metrics.txt", "viewer.html", "robot.xml", "qpos.csv", "collisions.csv", "tau.csv"})
     BOOST_TEST(std::filesystem::file_size(out / f) > 100u, f);
   std::ifstream html(out / "viewer.html");
   std::stringstream ss;

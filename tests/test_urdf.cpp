@@ -218,3 +218,66 @@ BOOST_AUTO_TEST_CASE(same_robot_as_urdf_and_mjcf) {
     BOOST_TEST((du.frame_pose[fu].R - dx.frame_pose[fx].R).norm() < tol);
   }
 }
+
+// Mass properties (Model::inertias): <inertial> origin and rpy, lumping across fixed joints,
+// massless links, and the errors of bad values.
+namespace inertial_cases {
+
+using lego::kinematics::Inertia;
+
+std::string inertial(const std::string& origin, const std::string& mass, const std::string& inertia) {
+  return "<inertial>" + origin + "<mass value='" + mass + "'/><inertia " + inertia + "/></inertial>";
+}
+
+BOOST_AUTO_TEST_CASE(inertial_origin_rpy_turns_the_tensor) {
+  // Link frame: the joint origin (0 0 1, yaw 90°); inertial origin (0.1 0 0, roll 90°); a full tensor.
+  const std::string I = "ixx='1' ixy='0.1' ixz='0.2' iyy='2' iyz='0.3' izz='3'";
+  const Robot r = parse_urdf("<robot><link name='base'/><link name='l'>" +
+                             inertial("<origin xyz='0.1 0 0' rpy='1.5707963267948966 0 0'/>", "2", I) + "</link>" +
+                             joint("j", "continuous", "base", "l", "<origin xyz='0 0 1' rpy='0 0 1.5707963267948966'/>") +
+                             "</robot>");
+  const Inertia got = r.model.inertia(0);
+  BOOST_TEST(got.mass == 2.0);
+  BOOST_TEST((got.com - Vector3d(0, 0.1, 1)).norm() < tol);
+  Matrix3d local;
+  local << 1, 0.1, 0.2, 0.1, 2, 0.3, 0.2, 0.3, 3;
+  const Matrix3d R = (AngleAxisd(M_PI / 2, Vector3d::UnitZ()) * AngleAxisd(M_PI / 2, Vector3d::UnitX())).toRotationMatrix();
+  BOOST_TEST((got.rotational - R * local * R.transpose()).norm() < 1e-12);
+}
+
+BOOST_AUTO_TEST_CASE(fixed_links_are_lumped_and_links_without_inertial_are_massless) {
+  // 1 kg at the joint, 3 kg one metre along x through a fixed joint: 4 kg at x = 0.75, I_yy = I_zz = 0.75.
+  const std::string point = "ixx='0' ixy='0' ixz='0' iyy='0' iyz='0' izz='0'";
+  const Robot r = parse_urdf("<robot><link name='base'>" + inertial("", "9", point) + "</link><link name='arm'>" +
+                             inertial("", "1", point) + "</link><link name='tool'>" + inertial("", "3", point) +
+                             "</link><link name='sensor'/>" + joint("j", "continuous", "base", "arm") +
+                             joint("f", "fixed", "arm", "tool", "<origin xyz='1 0 0'/>") +
+                             joint("g", "fixed", "tool", "sensor") + "</robot>");
+  BOOST_TEST_REQUIRE(r.model.num_joints() == 1);
+  const Inertia I = r.model.inertia(0);
+  BOOST_TEST(I.mass == 4.0);  // the base's 9 kg is fixed to the world, the sensor weighs nothing
+  BOOST_TEST((I.com - Vector3d(0.75, 0, 0)).norm() < tol);
+  BOOST_TEST((I.rotational - Vector3d(0, 0.75, 0.75).asDiagonal().toDenseMatrix()).norm() < tol);
+  // Without any <inertial> the model is massless (and rnea gives zero torques).
+  const Robot bare = parse_urdf("<robot><link name='a'/><link name='b'/>" + joint("j", "continuous", "a", "b") + "</robot>");
+  BOOST_TEST(bare.model.inertia(0).mass == 0.0);
+}
+
+BOOST_AUTO_TEST_CASE(bad_inertials_name_the_line) {
+  const std::string I = "ixx='1' ixy='0' ixz='0' iyy='1' iyz='0' izz='1'";
+  const auto where = [](const std::string& in, const std::string& what) {
+    const auto e = error_of("<robot><link name='a'>\n" + in + "</link></robot>");
+    BOOST_TEST(e.line() == 2u, in);
+    BOOST_TEST(e.message().find(what) != std::string::npos, e.message());
+  };
+  where(inertial("", "-1", I), "expected a mass >= 0");
+  where(inertial("", "nan", I), "'value' of <mass>");
+  where(inertial("", "1", "ixx='1' ixy='0' ixz='0' iyy='1' iyz='0' izz='inf'"), "'izz' of <inertia>");
+  where(inertial("", "1", "ixx='1' ixy='0' ixz='0' iyy='1' izz='1'"), "expected a 'iyz' attribute");
+  where(inertial("", "1", "ixx='1 2' ixy='0' ixz='0' iyy='1' iyz='0' izz='1'"), "'ixx' of <inertia>");
+  where(inertial("<origin xyz='0 0'/>", "1", I), "expected 3 numbers");
+  where("<inertial><inertia " + I + "/></inertial>", "expected a <mass value=...> element");
+  where("<inertial><mass value='1'/></inertial>", "expected an <inertia");
+}
+
+}  // namespace inertial_cases

@@ -17,6 +17,9 @@
 #include "lego/lie/se3.hpp"
 #include "lego/lie/so3.hpp"
 
+#include "lego/dynamics/rnea.hpp"
+#include "lego/dynamics/trajectory.hpp"
+
 #include "lego/kinematics/data.hpp"
 #include "lego/kinematics/fk.hpp"
 #include "lego/kinematics/ik.hpp"
@@ -30,6 +33,7 @@
 #include "lego/opt/batch_evaluate.hpp"
 #include "lego/opt/box.hpp"
 #include "lego/opt/cmaes.hpp"
+#include "lego/opt/pareto.hpp"
 #include "lego/opt/search.hpp"
 #include "lego/opt/search_run.hpp"
 #include "lego/opt/voo.hpp"

@@ -41,6 +41,7 @@
 #include "lego/report/figures.hpp"
 #include "lego/report/latent_report.hpp"
 #include "lego/report/paper_report.hpp"
+#include "lego/report/pareto_svg.hpp"
 #include "lego/report/robot_gallery.hpp"
 #include "lego/report/run_files.hpp"
 #include "lego/report/table1.hpp"

@@ -86,7 +86,7 @@ void apply_joint_ranges(DecodedDesignTpl<S>& d, const JointRangesTpl<S>& ranges)
     joints[std::size_t(l)].lower = mirror_angle(r[1]);
     joints[std::size_t(l)].upper = mirror_angle(r[0]);
   }
-  d.model = kinematics::ModelTpl<S>(std::move(joints), d.model.frames());
+  d.model = kinematics::ModelTpl<S>(std::move(joints), d.model.frames(), d.model.inertias());
 }
 
 // The text of data/joint_ranges.csv: a comment, the header, one row per half-layout slot (its

@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "lego/core/error.hpp"
 #include "lego/geometry/self_collision.hpp"
@@ -51,7 +53,13 @@ struct LinkVolumeOptionsTpl {
   // Links shorter than this fraction of base-to-neck get no capsule (coincident anchors: the axes of
   // one ball joint).
   Scalar min_length_fraction = Scalar(0.01);
+  // The solids' density (kg/m³): MuJoCo's default, which design_mjcf's geoms take.
+  Scalar density = Scalar(1000);
 };
+
+// Each body's sphere (it gives every moving body mass and draws the joint; it does not collide) has
+// this many link radii.
+inline constexpr double joint_ball_factor = 1.5;
 using LinkVolumeOptions = LinkVolumeOptionsTpl<double>;
 
 // The radius of every link volume of `model` (its units).
@@ -67,6 +75,31 @@ geometry::CollisionModelTpl<S> design_collision_model(const kinematics::ModelTpl
           "design_collision_model: radius and min_length fractions must be >= 0");
   const S length = link_length_scale(model);
   return geometry::CollisionModelTpl<S>(model, geometry::link_capsules(model, link_radius(model, options), S(options.min_length_fraction * length)));
+}
+
+// The design with every length multiplied by `scale` (metres per model unit, e.g.
+// report::base_to_neck_scale) and its bodies' mass properties: each body's link-volume capsules and
+// its sphere, solid at options.density: the masses and inertias MuJoCo computes for design_mjcf's
+// file at that scale (tests/test_dynamics_design.cpp). Throws InvalidArgument for a non-positive scale.
+template <class S>
+kinematics::ModelTpl<S> design_dynamic_model(const kinematics::ModelTpl<S>& model, S scale, const LinkVolumeOptionsTpl<S>& options = {}) {
+  using std::isfinite;
+  require(scale > S(0) && isfinite(scale), "design_dynamic_model: scale must be positive and finite");
+  std::vector<kinematics::JointTpl<S>> joints = model.joints();
+  std::vector<kinematics::FrameTpl<S>> frames = model.frames();
+  for (auto& j : joints) j.anchor *= scale;
+  for (auto& f : frames) f.pose.p *= scale;
+  const geometry::CollisionModelTpl<S> volumes = design_collision_model(model, options);
+  const S ball = S(joint_ball_factor) * (scale * link_radius(model, options));  // as design_mjcf writes it
+  std::vector<kinematics::InertiaTpl<S>> bodies(model.joints().size());
+  for (std::size_t j = 0; j < joints.size(); ++j)
+    bodies[j] = geometry::capsule_inertia<S>({joints[j].anchor, joints[j].anchor, ball}, options.density);
+  for (const auto& c : volumes.capsules()) {
+    if (c.joint < 0) continue;  // on the base: no joint carries it
+    const geometry::CapsuleTpl<S> metres{scale * c.capsule.a, scale * c.capsule.b, scale * c.capsule.radius};
+    bodies[std::size_t(c.joint)] = bodies[std::size_t(c.joint)] + geometry::capsule_inertia(metres, options.density);
+  }
+  return kinematics::ModelTpl<S>(std::move(joints), std::move(frames), std::move(bodies));
 }
 
 }  // namespace lego::design

@@ -1,12 +1,13 @@
 #pragma once
 // Capsules (a segment swept by a ball) and their exact distance: the closest points of two segments
-// in 3-D, parallel and zero-length segments included, and the distance's gradient. A sphere is a
-// capsule whose segment has zero length.
+// in 3-D, parallel and zero-length segments included, and the distance's gradient; and a solid
+// capsule's mass properties. A sphere is a capsule whose segment has zero length.
 #include <algorithm>
 #include <cmath>
 
 #include "lego/core/scalar.hpp"
 #include "lego/core/types.hpp"
+#include "lego/kinematics/model.hpp"
 
 namespace lego::geometry {
 
@@ -91,6 +92,26 @@ CapsuleDistanceTpl<S> capsule_distance(const CapsuleTpl<S>& c1, const CapsuleTpl
   out.closest = segment_closest_points(c1.a, c1.b, c2.a, c2.b);
   out.distance = out.closest.distance - c1.radius - c2.radius;
   if (out.closest.distance > S(0)) out.normal = (out.closest.p - out.closest.q) / out.closest.distance;
+  return out;
+}
+
+// The mass properties of a solid capsule of uniform `density` (a sphere when a = b): a cylinder of
+// height h = |b − a| and two hemispheres, each part's inertia about the capsule's centre (the
+// hemispheres' centres of mass 3r/8 beyond the cylinder's ends), as MuJoCo computes a capsule geom's.
+template <class S>
+kinematics::InertiaTpl<S> capsule_inertia(const CapsuleTpl<S>& c, S density) {
+  const S pi = ScalarTraits<S>::pi(), r = c.radius;
+  const Vector3<S> axis = c.b - c.a;
+  const S h = axis.norm(), half = h / S(2);
+  const S cylinder = density * pi * r * r * h, spheres = density * S(4) / S(3) * pi * r * r * r;
+  const S along = cylinder * r * r / S(2) + spheres * S(2) * r * r / S(5);
+  const S across = cylinder * (S(3) * r * r + h * h) / S(12) + spheres * (S(2) * r * r / S(5) + half * half + S(3) * half * r / S(4));
+  kinematics::InertiaTpl<S> out;
+  out.mass = cylinder + spheres;
+  out.com = S(0.5) * (c.a + c.b);
+  const Vector3<S> d = h > S(0) ? Vector3<S>(axis / h) : Vector3<S>(Vector3<S>::UnitZ());
+  const Matrix3<S> ddT = d * d.transpose();
+  out.rotational = across * (Matrix3<S>::Identity() - ddT) + along * ddT;
   return out;
 }
 

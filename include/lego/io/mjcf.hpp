@@ -3,8 +3,18 @@
 // <include> (relative to the main file's directory, spliced at the include site, also inside
 // <body>), nested <default> classes, childclass / class, merged <compiler> elements (angle,
 // eulerseq, autolimits), every orientation form, <frame>, hinge / slide / ball / free joints.
-// Geometry, sites, actuators, sensors, assets... are parsed as XML and otherwise ignored.
+// Mass properties as MuJoCo 2.2.2 compiles them: a body's <inertial> (pos, orientation, mass,
+// diaginertia or fullinertia = ixx iyy izz ixy ixz iyz in the body frame), or, when the body has
+// none (compiler inertiafromgeom="auto", the default) or always (inertiafromgeom="true"), its
+// primitive geoms (sphere, capsule, cylinder, ellipsoid, box; density 1000 unless the geom's density
+// or mass says otherwise; pos / orientation / fromto; default classes; inside <frame> too; groups in
+// inertiagrouprange), then the compiler's boundmass, boundinertia, balanceinertia and settotalmass.
+// A body whose geom mass would come from a mesh (meshes are not read) is massless, with a line in
+// Robot::warnings. lego accepts what MuJoCo refuses but the dynamics can use: a fullinertia without
+// positive eigenvalues, principal moments that break A + B >= C, a moving body without mass.
+// Sites, actuators, sensors, assets... are parsed as XML and otherwise ignored.
 // See docs/formats.md for what is and is not supported.
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <map>
@@ -12,6 +22,8 @@
 #include <string>
 #include <unordered_map>
 #include <vector>
+
+#include <Eigen/Eigenvalues>
 
 #include "lego/core/scalar.hpp"
 #include "lego/io/robot.hpp"
@@ -30,6 +42,12 @@ struct Compiler {
   bool degree = true;               // angle="degree" (MuJoCo's default)
   char eulerseq[3] = {'x', 'y', 'z'};
   bool autolimits = true;           // a range alone makes a joint limited
+  // Mass properties: from the geoms never, always, or when a body has no <inertial>.
+  enum class FromGeom { never, always, automatic } inertiafromgeom = FromGeom::automatic;
+  int inertiagrouprange[2] = {0, 5};  // the geom groups that count
+  double boundmass = 0, boundinertia = 0;  // lower bounds of every body's mass and principal moments
+  bool balanceinertia = false;      // principal moments that break A + B >= C become their mean
+  double settotalmass = -1;         // > 0: every mass and inertia scaled to this total
 };
 
 namespace detail {
@@ -37,10 +55,15 @@ namespace detail {
 using xml::Attribute;
 using xml::Element;
 
-// One default class: the attributes it gives <joint> (after inheritance), by name.
+// The attributes a default class gives one element kind (after inheritance): where each was written.
+using ClassAttributes = std::vector<std::pair<const Element*, const Attribute*>>;
+
+// One default class: the attributes it gives <joint> and <geom> (after inheritance), by name. A geom
+// `size` is merged value by value as MuJoCo does (a class writing one number keeps the others).
 struct DefaultClass {
   std::string name;
-  std::vector<std::pair<const Element*, const Attribute*>> joint;
+  ClassAttributes joint, geom;
+  double geom_size[3] = {0, 0, 0};
 };
 
 // Reads numbers in double (as MuJoCo does) and builds the Robot in Scalar.
@@ -72,6 +95,17 @@ class Reader {
       if (e.name() == "worldbody") children(e, -1, Pose::Identity(), 0, 0);
     });
     if (builder_.robot().bodies.empty()) root.fail("expected at least one <body> in <worldbody>");
+    // settotalmass rescales every body (MuJoCo's mj_setTotalmass, after the bounds).
+    Scalar total = 0;
+    for (const Inertia& I : body_inertia_) total += I.mass;
+    if (compiler_.settotalmass > 0 && total > Scalar(0)) {
+      const Scalar scale = Scalar(compiler_.settotalmass) / total;
+      for (Inertia& I : body_inertia_) {
+        I.mass *= scale;
+        I.rotational *= scale;
+      }
+    }
+    for (std::size_t b = 0; b < body_inertia_.size(); ++b) builder_.set_inertia(int(b), body_inertia_[b]);
     return builder_.finish();
   }
 
@@ -144,6 +178,28 @@ class Reader {
       }
     }
     if (const Attribute* a = e.attribute("autolimits")) compiler_.autolimits = boolean(e, *a);
+    if (const Attribute* a = e.attribute("inertiafromgeom")) {
+      if (a->value == "true") compiler_.inertiafromgeom = Compiler::FromGeom::always;
+      else if (a->value == "false") compiler_.inertiafromgeom = Compiler::FromGeom::never;
+      else if (a->value == "auto") compiler_.inertiafromgeom = Compiler::FromGeom::automatic;
+      else e.fail(*a, "expected 'true', 'false' or 'auto'");
+    }
+    if (const Attribute* a = e.attribute("inertiagrouprange")) {
+      double g[2];
+      e.numbers(*a, g, 2);
+      for (int i = 0; i < 2; ++i) compiler_.inertiagrouprange[i] = integer(e, *a, g[i]);
+    }
+    for (auto [name, field] : {std::pair{"boundmass", &compiler_.boundmass}, std::pair{"boundinertia", &compiler_.boundinertia}})
+      if (const Attribute* a = e.attribute(name)) {
+        *field = e.number(*a);
+        if (*field < 0) e.fail(*a, "expected a number >= 0");
+      }
+    if (const Attribute* a = e.attribute("balanceinertia")) compiler_.balanceinertia = boolean(e, *a);
+    if (const Attribute* a = e.attribute("settotalmass")) compiler_.settotalmass = e.number(*a);
+  }
+  static int integer(const Element& e, const Attribute& a, double v) {
+    if (v != std::floor(v) || std::abs(v) > 1e9) e.fail(a, "expected an integer");
+    return int(v);
   }
   static bool boolean(const Element& e, const Attribute& a) {
     if (a.value == "true") return true;
@@ -169,26 +225,56 @@ class Reader {
       if (c.name() == "default") {
         default_class(c, index);
       } else if (c.name() == "joint") {
-        auto& attrs = classes_[index].joint;
+        for (const Attribute* a = c.attributes_begin(); a != c.attributes_end(); ++a)
+          if (is_kinematic_joint_attribute(a->name)) set_class_attribute(classes_[index].joint, c, *a);  // six at most
+      } else if (c.name() == "geom") {
         for (const Attribute* a = c.attributes_begin(); a != c.attributes_end(); ++a) {
-          if (!is_kinematic_joint_attribute(a->name)) continue;  // keeps the list at six entries
-          bool replaced = false;
-          for (auto& kv : attrs)
-            if (kv.second->name == a->name) {
-              kv = {&c, a};
-              replaced = true;
-            }
-          if (!replaced) attrs.push_back({&c, a});
+          if (a->name == "size") {
+            sizes(c, *a, classes_[index].geom_size);
+          } else if (is_orientation(a->name)) {
+            // One orientation per class: a form written here replaces any form inherited.
+            auto& attrs = classes_[index].geom;
+            const auto oriented = [](const auto& kv) { return is_orientation(kv.second->name); };
+            attrs.erase(std::remove_if(attrs.begin(), attrs.end(), oriented), attrs.end());
+            attrs.push_back({&c, a});
+          } else if (is_mass_geom_attribute(a->name)) {
+            set_class_attribute(classes_[index].geom, c, *a);
+          }
         }
       }
     });
+  }
+  static void set_class_attribute(ClassAttributes& attrs, const Element& owner, const Attribute& a) {
+    for (auto& kv : attrs)
+      if (kv.second->name == a.name) {
+        kv = {&owner, &a};
+        return;
+      }
+    attrs.push_back({&owner, &a});
+  }
+  // The geom attributes that decide its mass and where it sits (orientation forms apart).
+  static bool is_mass_geom_attribute(std::string_view n) {
+    return n == "type" || n == "density" || n == "mass" || n == "group" || n == "pos" || n == "fromto" || n == "mesh";
+  }
+  static bool is_orientation(std::string_view n) {
+    return n == "quat" || n == "axisangle" || n == "euler" || n == "xyaxes" || n == "zaxis";
+  }
+  // A geom's `size` (one to three numbers) written over `size`, value by value.
+  static void sizes(const Element& e, const Attribute& a, double size[3]) {
+    std::size_t pos = 0, n = 0;
+    while (!next_token(a.value, pos).empty()) ++n;
+    if (n < 1 || n > 3) e.fail(a, "expected one to three numbers");
+    double v[3];
+    e.numbers(a, v, n);
+    for (std::size_t i = 0; i < n; ++i) size[i] = v[i];
   }
   int find_class(std::string_view name) const {
     const auto it = class_index_.find(std::string(name));
     return it == class_index_.end() ? -1 : it->second;
   }
   int add_class(std::string name, int parent) {
-    classes_.push_back({name, parent >= 0 ? classes_[parent].joint : decltype(DefaultClass::joint){}});
+    classes_.push_back(parent >= 0 ? classes_[parent] : DefaultClass{});
+    classes_.back().name = name;
     class_index_.emplace(std::move(name), int(classes_.size()) - 1);
     return int(classes_.size()) - 1;
   }
@@ -266,8 +352,11 @@ class Reader {
       R.col(2) = x.cross(y);
       return R;
     }
-    // zaxis: the shortest rotation taking (0, 0, 1) to the given direction (MuJoCo's convention).
-    const Vec3 z = unit(e, a, vec3(e, a));
+    return z_to(unit(e, a, vec3(e, a)));
+  }
+  // zaxis: the shortest rotation taking (0, 0, 1) to the unit vector z (MuJoCo's convention; a half
+  // turn about x for z = −z).
+  static Mat3 z_to(const Vec3& z) {
     Vec3 axis = Vec3::UnitZ().cross(z);
     const Scalar s = axis.norm();
     axis = s < ScalarTraits<Scalar>::epsilon() ? Vec3(Vec3::UnitX()) : Vec3(axis / s);
@@ -306,7 +395,213 @@ class Reader {
       if (c.name() == "joint") joint(c, b, pose, class_of(c, "class", childclass), parent_body);
       else if (c.name() == "freejoint") free_joint(c, b, parent_body, kNoRange, false);
     });
+    if (body_inertia_.size() <= std::size_t(b)) body_inertia_.resize(std::size_t(b) + 1);
+    body_inertia_[std::size_t(b)] = mass_properties(e, b, pose, childclass, depth);
     children(e, b, pose, childclass, depth);
+  }
+
+  // ---- mass properties ----
+  using Inertia = kinematics::InertiaTpl<Scalar>;
+
+  // The mass properties of body b (element e, world pose `pose`) as MuJoCo 2.2.2 compiles them.
+  Inertia mass_properties(const Element& e, int b, const Pose& pose, int childclass, std::size_t depth) {
+    const Element* inertial = nullptr;
+    for_each_child(e, [&](const Element& c) {
+      if (c.name() != "inertial") return;
+      if (inertial) c.fail("expected at most one <inertial> in a <body>");
+      inertial = &c;
+    });
+    Inertia I;
+    I.com = pose.p;  // a body without mass properties has its inertial frame at the body frame
+    bool from_geoms = false;
+    const Compiler::FromGeom mode = compiler_.inertiafromgeom;
+    if (mode == Compiler::FromGeom::always || (mode == Compiler::FromGeom::automatic && !inertial)) {
+      int count = 0;
+      bool mesh = false;
+      each_geom(e, pose, childclass, depth, [&](const Element& g, int cls, const Pose& frame) {
+        Inertia part;
+        if (!geom(g, cls, frame, part, mesh)) return;
+        I = count++ == 0 ? part : I + part;  // one geom: its own values, as MuJoCo copies them
+      });
+      if (mesh) {
+        const BodyTpl<Scalar>& body = builder_.robot().bodies[std::size_t(b)];
+        if (body.carrier >= 0)  // a body fixed to the base does not matter
+          builder_.robot().warnings.push_back(e.file() + ":" + std::to_string(e.location().line) + ": body '" + body.name +
+                                              "' is massless in the Model: its mass comes from mesh geoms, which lego "
+                                              "does not read");
+        Inertia none;
+        none.com = pose.p;
+        return none;
+      }
+      from_geoms = count > 0;
+      if (!(I.mass > Scalar(0))) I.com = pose.p;
+    }
+    if (!from_geoms && inertial) I = inertial_element(*inertial, pose);
+    return bounded(I);
+  }
+
+  // <inertial pos orientation mass diaginertia|fullinertia> of a body at world pose `pose`.
+  Inertia inertial_element(const Element& in, const Pose& pose) const {
+    const Attribute* pos = in.attribute("pos");
+    if (!pos) in.fail("expected a 'pos' attribute (the centre of mass)");
+    const Attribute* mass = in.attribute("mass");
+    if (!mass) in.fail("expected a 'mass' attribute");
+    const double m = in.number(*mass);
+    if (m < 0) in.fail(*mass, "expected a mass >= 0");
+    const Attribute* diag = in.attribute("diaginertia");
+    const Attribute* full = in.attribute("fullinertia");
+    if (diag && full) in.fail(*full, "expected diaginertia or fullinertia, not both");
+    Eigen::Matrix3d local = Eigen::Matrix3d::Zero();
+    if (diag) {
+      double d[3];
+      in.numbers(*diag, d, 3);
+      if (d[0] < 0 || d[1] < 0 || d[2] < 0) in.fail(*diag, "expected three principal moments >= 0");
+      local.diagonal() << d[0], d[1], d[2];
+    } else if (full) {
+      for (const Attribute* a = in.attributes_begin(); a != in.attributes_end(); ++a)
+        if (is_orientation(a->name))
+          in.fail(*a, "expected no orientation with fullinertia (it is given in the body frame)");
+      double f[6];  // ixx iyy izz ixy ixz iyz
+      in.numbers(*full, f, 6);
+      local << f[0], f[3], f[4], f[3], f[1], f[5], f[4], f[5], f[2];
+    }
+    return placed_inertia<Scalar>(Scalar(m), pose.act(vec3(in, *pos)), Mat3(pose.R * orientation(in)),
+                                  local.cast<Scalar>());
+  }
+
+  // The compiler's lower bounds (boundmass, boundinertia) and balanceinertia applied to I.
+  Inertia bounded(Inertia I) const {
+    using std::max;
+    I.mass = max(I.mass, Scalar(compiler_.boundmass));
+    if (!(compiler_.boundinertia > 0) && !compiler_.balanceinertia) return I;
+    const Eigen::SelfAdjointEigenSolver<Mat3> eig(I.rotational);
+    Vec3 m = eig.eigenvalues();
+    for (int k = 0; k < 3; ++k) m[k] = max(m[k], Scalar(compiler_.boundinertia));
+    if (compiler_.balanceinertia && (m[0] + m[1] < m[2] || m[0] + m[2] < m[1] || m[1] + m[2] < m[0]))
+      m.setConstant(m.sum() / Scalar(3));
+    I = placed_inertia<Scalar>(I.mass, I.com, eig.eigenvectors(), Mat3(m.asDiagonal()));
+    return I;
+  }
+
+  // Calls f(geom, its class, the world pose of the frame it is given in) for every geom of body e,
+  // also those inside its <frame>s (not its child bodies).
+  template <class F>
+  void each_geom(const Element& e, const Pose& frame, int childclass, std::size_t depth, F&& f) {
+    if (depth > max_body_depth) e.fail("bodies nested deeper than " + std::to_string(max_body_depth) + " levels");
+    for_each_child(e, [&](const Element& c) {
+      if (c.name() == "geom") f(c, class_of(c, "class", childclass), frame);
+      else if (c.name() == "frame")
+        each_geom(c, frame * local_pose(c), class_of(c, "childclass", childclass), depth + 1, f);
+    });
+  }
+
+  // What geom g (default class cls, given in a frame of world pose `frame`) adds to its body, as
+  // MuJoCo 2.2.2's compiler computes it: density × volume or its `mass`, the solid's principal
+  // moments (the capsule's exact: a cylinder and two hemispheres moved by the parallel-axis theorem).
+  // False when its group is outside inertiagrouprange; sets `mesh` when the mass would come from a mesh.
+  bool geom(const Element& g, int cls, const Pose& frame, Inertia& out, bool& mesh) const {
+    const ClassAttributes& attrs = classes_[std::size_t(cls)].geom;
+    const Element* owner = nullptr;
+    int group = 0;
+    if (const Attribute* a = class_attr(g, attrs, "group", owner)) group = integer(*owner, *a, owner->number(*a));
+    if (group < compiler_.inertiagrouprange[0] || group > compiler_.inertiagrouprange[1]) return false;
+    std::string_view type = "sphere";
+    if (const Attribute* a = class_attr(g, attrs, "type", owner)) {
+      type = a->value;
+      if (type != "plane" && type != "hfield" && type != "sphere" && type != "capsule" && type != "ellipsoid" &&
+          type != "cylinder" && type != "box" && type != "mesh")
+        owner->fail(*a, "unknown geom type '" + std::string(type) +
+                            "' (expected plane, hfield, sphere, capsule, ellipsoid, cylinder, box or mesh)");
+    }
+    double density = 1000, given_mass = 0;
+    if (const Attribute* a = class_attr(g, attrs, "density", owner)) {
+      density = owner->number(*a);
+      if (density < 0) owner->fail(*a, "expected a density >= 0");
+    }
+    const Attribute* mass_attr = class_attr(g, attrs, "mass", owner);
+    if (mass_attr) {
+      given_mass = owner->number(*mass_attr);
+      if (given_mass < 0) owner->fail(*mass_attr, "expected a mass >= 0");
+    }
+    out = Inertia{};
+    if (mass_attr ? given_mass == 0 : density == 0) return true;  // massless whatever its shape
+    if (type == "mesh" || class_attr(g, attrs, "mesh", owner)) {
+      mesh = true;  // a mesh geom, or a primitive fitted to a mesh
+      return true;
+    }
+    if (type == "plane" || type == "hfield") return true;  // no volume in MuJoCo 2.2.2
+    double size[3] = {classes_[std::size_t(cls)].geom_size[0], classes_[std::size_t(cls)].geom_size[1],
+                      classes_[std::size_t(cls)].geom_size[2]};
+    const Attribute* size_attr = g.attribute("size");
+    if (size_attr) sizes(g, *size_attr, size);
+    Pose local;
+    const Attribute* pos = class_attr(g, attrs, "pos", owner);
+    const Element* pos_owner = owner;
+    if (const Attribute* ft = class_attr(g, attrs, "fromto", owner)) {
+      if (type != "capsule" && type != "cylinder" && type != "ellipsoid" && type != "box")
+        owner->fail(*ft, "expected fromto only on a capsule, cylinder, ellipsoid or box geom");
+      double f[6];
+      owner->numbers(*ft, f, 6);
+      if (pos && !vec3(*pos_owner, *pos).isZero()) g.fail("expected either pos or fromto, not both");
+      const Eigen::Vector3d from(f[0], f[1], f[2]), to(f[3], f[4], f[5]), d = from - to;
+      const double half = d.norm() / 2;
+      if (!(half >= 1e-14)) owner->fail(*ft, "expected two distinct points");
+      if (type == "capsule" || type == "cylinder") size[1] = half;
+      else size[2] = half, size[1] = size[0];
+      local.p = ((from + to) / 2).cast<Scalar>();
+      local.R = z_to((d / (2 * half)).cast<Scalar>());
+    } else {
+      if (pos) local.p = vec3(*pos_owner, *pos);
+      const auto oriented = [](const Attribute& a) { return is_orientation(a.name); };
+      if (std::any_of(g.attributes_begin(), g.attributes_end(), oriented)) {
+        local.R = orientation(g);
+      } else {
+        for (const auto& kv : attrs)
+          if (is_orientation(kv.second->name)) local.R = orientation(*kv.first);
+      }
+    }
+    const int needed = type == "sphere" ? 1 : (type == "capsule" || type == "cylinder") ? 2 : 3;
+    for (int i = 0; i < needed; ++i)
+      if (!(size[i] > 0)) {
+        const std::string why =
+            "expected " + std::to_string(needed) + " positive size values for a " + std::string(type) + " geom";
+        if (size_attr) g.fail(*size_attr, why);
+        g.fail(why);
+      }
+    double m[3];
+    const double volume = solid(type, size, m);
+    const double mass = mass_attr ? (volume > 1e-15 ? given_mass : 0) : density * volume;  // 1e-15: mjMINVAL
+    const Pose world = frame * local;
+    out = placed_inertia<Scalar>(Scalar(mass), world.p, world.R,
+                                 Mat3(Vec3(Scalar(mass * m[0]), Scalar(mass * m[1]), Scalar(mass * m[2])).asDiagonal()));
+    return true;
+  }
+
+  // The volume of a primitive solid of MuJoCo's `size` (radius, half-length / half-extents) and its
+  // principal moments per unit mass about the centre, axes as the geom's (a capsule or cylinder along z).
+  static double solid(std::string_view type, const double size[3], double m[3]) {
+    const double r = size[0], pi = ScalarTraits<double>::pi();
+    auto sq = [&](int k) { return size[k % 3] * size[k % 3]; };
+    if (type == "sphere") {
+      m[0] = m[1] = m[2] = 2 * r * r / 5;
+      return 4 * pi * r * r * r / 3;
+    }
+    if (type == "capsule") {
+      const double h = 2 * size[1];
+      const double sphere = 4 * r / (4 * r + 3 * h), cylinder = 1 - sphere;  // mass fractions
+      m[0] = m[1] = cylinder * (3 * r * r + h * h) / 12 + sphere * (2 * r * r / 5 + h * (3 * r + 2 * h) / 8);
+      m[2] = cylinder * r * r / 2 + sphere * 2 * r * r / 5;
+      return pi * (r * r * h + 4 * r * r * r / 3);
+    }
+    if (type == "cylinder") {
+      const double h = 2 * size[1];
+      m[0] = m[1] = (3 * r * r + h * h) / 12;
+      m[2] = r * r / 2;
+      return pi * r * r * h;
+    }
+    const bool box = type == "box";
+    for (int k = 0; k < 3; ++k) m[k] = (sq(k + 1) + sq(k + 2)) / (box ? 3 : 5);
+    return box ? 8 * size[0] * size[1] * size[2] : 4 * pi * size[0] * size[1] * size[2] / 3;
   }
 
   // A free joint: recorded with the range its attributes give (MuJoCo lists it), nothing in the Model.
@@ -325,18 +620,23 @@ class Reader {
     free_body_[b] = 1;
   }
 
-  // The attribute `name` of joint e, from e itself or its default class.
-  const Attribute* joint_attr(const Element& e, int cls, std::string_view name, const Element*& owner) const {
+  // The attribute `name` of e, from e itself or (as written in `owner`) from its class's `attrs`.
+  static const Attribute* class_attr(const Element& e, const ClassAttributes& attrs, std::string_view name,
+                                     const Element*& owner) {
     if (const Attribute* a = e.attribute(name)) {
       owner = &e;
       return a;
     }
-    for (const auto& kv : classes_[cls].joint)
+    for (const auto& kv : attrs)
       if (kv.second->name == name) {
         owner = kv.first;
         return kv.second;
       }
     return nullptr;
+  }
+  // The attribute `name` of joint e, from e itself or its default class.
+  const Attribute* joint_attr(const Element& e, int cls, std::string_view name, const Element*& owner) const {
+    return class_attr(e, classes_[cls].joint, name, owner);
   }
 
   void joint(const Element& e, int b, const Pose& pose, int cls, int parent_body) {
@@ -413,6 +713,7 @@ class Reader {
   std::vector<DefaultClass> classes_;
   std::unordered_map<std::string, int> class_index_;
   std::vector<char> free_body_;  // per body: carries a free joint
+  std::vector<Inertia> body_inertia_;  // per body: its own mass properties (world, reference configuration)
   static constexpr double kNoRange[2] = {0, 0};
   RobotBuilderTpl<Scalar> builder_;
 };

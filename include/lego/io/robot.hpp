@@ -93,7 +93,8 @@ struct RobotTpl {
   int base_body = 0;               // the first free joint's body, else the first (root) body
   std::string free_joint;          // its name (may be empty)
   // What the file holds that the references (MuJoCo 2.2.2, urdfdom) accept and ignore, and lego
-  // ignored too: "file:line: what and why", in file order. Loading never fails for these.
+  // ignored too, and what lego leaves out that MuJoCo uses (an MJCF body whose mass comes from mesh
+  // geoms is massless): "file:line: what and why", in file order. Loading never fails for these.
   std::vector<std::string> warnings;
 
   // Index of the body called `name`, or -1.
@@ -155,6 +156,19 @@ using JointSource = JointSourceTpl<double>;
 using DeclaredJoint = DeclaredJointTpl<double>;
 using Robot = RobotTpl<double>;
 
+// The mass properties of a body of `mass` whose centre of mass is the world point `com` and whose
+// rotational inertia about it is `local` in axes of world rotation R.
+template <class Scalar>
+kinematics::InertiaTpl<Scalar> placed_inertia(Scalar mass, const Vector3<Scalar>& com, const Matrix3<Scalar>& R,
+                                              const Matrix3<Scalar>& local) {
+  kinematics::InertiaTpl<Scalar> I;
+  I.mass = mass;
+  I.com = com;
+  const Matrix3<Scalar> world = R * local * R.transpose();
+  I.rotational = Scalar(0.5) * (world + world.transpose());  // exactly symmetric despite rounding
+  return I;
+}
+
 // Accumulates bodies and joints in tree order (a body before its joints, its joints before its
 // children) and freezes them into a Robot.
 template <class Scalar>
@@ -186,11 +200,19 @@ class RobotBuilderTpl {
     return index;
   }
 
+  // Gives `body` its own mass properties (world coordinates at the reference configuration); a body
+  // never given any is massless. finish() lumps every body into its carrier joint.
+  void set_inertia(int body, const kinematics::InertiaTpl<Scalar>& inertia) {
+    if (body_inertia_.size() <= std::size_t(body)) body_inertia_.resize(std::size_t(body) + 1);
+    body_inertia_[std::size_t(body)] = inertia;
+  }
+
   RobotTpl<Scalar>& robot() { return robot_; }
   const std::vector<kinematics::JointTpl<Scalar>>& joints() const { return joints_; }
 
-  // Builds the Model (one frame per body); InvalidArgument from the Model becomes a ParseError
-  // at the offending joint's line.
+  // Builds the Model (one frame per body, one inertia per joint: the sum of the bodies it carries, a
+  // body carried by the last joint on its path from the base; bodies fixed to the base drop out);
+  // InvalidArgument from the Model becomes a ParseError at the offending joint's line.
   RobotTpl<Scalar> finish() {
     std::vector<kinematics::FrameTpl<Scalar>> frames;
     frames.reserve(robot_.bodies.size());
@@ -211,8 +233,24 @@ class RobotBuilderTpl {
       if (J.limited && !(J.lower <= J.upper))
         throw ParseError(src.file, src.line, 0, "joint '" + J.name + "': expected lower limit <= upper limit");
     }
+    std::vector<kinematics::InertiaTpl<Scalar>> inertias(joints_.size());
+    for (std::size_t i = 0; i < body_inertia_.size(); ++i) {
+      const BodyTpl<Scalar>& b = robot_.bodies[i];
+      const kinematics::InertiaTpl<Scalar>& I = body_inertia_[i];
+      if (!is_finite(I.mass) || !I.com.allFinite() || !I.rotational.allFinite())
+        throw ParseError(robot_.file, b.line, 0,
+                         "body '" + b.name + "': its mass properties are not finite (numbers too large)");
+      if (b.carrier >= 0) inertias[std::size_t(b.carrier)] = lump(inertias[std::size_t(b.carrier)], I);
+    }
+    for (std::size_t j = 0; j < inertias.size(); ++j) {
+      const kinematics::InertiaTpl<Scalar>& I = inertias[j];
+      const JointSourceTpl<Scalar>& src = robot_.sources[j];
+      if (!is_finite(I.mass) || !I.com.allFinite() || !I.rotational.allFinite())
+        throw ParseError(src.file, src.line, 0,
+                         "joint '" + joints_[j].name + "': the mass properties of the bodies it moves are not finite");
+    }
     try {
-      robot_.model = kinematics::ModelTpl<Scalar>(std::move(joints_), std::move(frames));
+      robot_.model = kinematics::ModelTpl<Scalar>(std::move(joints_), std::move(frames), std::move(inertias));
     } catch (const InvalidArgument& e) {
       throw ParseError(robot_.file, 1, 0, e.what());  // not reachable after the checks above; never silent
     }
@@ -220,8 +258,17 @@ class RobotBuilderTpl {
   }
 
  private:
+  // a + b rigidly joined; exactly b when a is empty (the common case of one body per joint).
+  static kinematics::InertiaTpl<Scalar> lump(const kinematics::InertiaTpl<Scalar>& a,
+                                             const kinematics::InertiaTpl<Scalar>& b) {
+    if (a.mass == Scalar(0) && a.rotational.isZero()) return b;
+    if (b.mass == Scalar(0) && b.rotational.isZero()) return a;
+    return a + b;
+  }
+
   RobotTpl<Scalar> robot_;
   std::vector<kinematics::JointTpl<Scalar>> joints_;
+  std::vector<kinematics::InertiaTpl<Scalar>> body_inertia_;  // per body (shorter when the last ones are massless)
 };
 
 using RobotBuilder = RobotBuilderTpl<double>;

@@ -8,6 +8,8 @@
 // Only direct children <link>/<joint> of <robot> are read, so xacro leftovers, <gazebo>,
 // <transmission> (whose <joint> children are not joints) and vendor elements are skipped.
 // Fixed joints are merged: their child link is a body carried by the parent's last joint.
+// Mass properties: each link's <inertial> (origin xyz/rpy, mass, inertia in the origin's axes) goes
+// to the Model joint that carries the link; a link without <inertial> is massless.
 #include <cmath>
 #include <string>
 #include <unordered_map>
@@ -72,6 +74,27 @@ Matrix3<Scalar> z_to(const Vector3<Scalar>& a) {
   const Scalar s = c.norm();
   const Vector3<Scalar> k = s < Scalar(1e-10) ? Vector3<Scalar>::UnitX() : Vector3<Scalar>(c / s);
   return Eigen::AngleAxis<Scalar>(atan2(s, a.z()), k).toRotationMatrix();
+}
+
+// A link's <inertial> (origin, mass, inertia about the centre of mass in the origin's axes) placed
+// in the world by the link's pose. As urdfdom, the inertia is not checked for positive principal
+// moments (real files break that: armar6's upper_neck).
+template <class Scalar>
+kinematics::InertiaTpl<Scalar> inertial(const Element& in, const SE3Tpl<Scalar>& link) {
+  const SE3Tpl<Scalar> frame = link * origin<Scalar>(in.child("origin"));
+  const Element* mass = in.child("mass");
+  if (!mass) in.fail("expected a <mass value=...> element");
+  const Attribute& value = required(*mass, "value");
+  const double m = mass->number(value);
+  if (m < 0) mass->fail(value, "expected a mass >= 0");
+  const Element* inertia = in.child("inertia");
+  if (!inertia) in.fail("expected an <inertia ixx=... ixy=... ixz=... iyy=... iyz=... izz=...> element");
+  static constexpr const char* names[6] = {"ixx", "ixy", "ixz", "iyy", "iyz", "izz"};
+  double v[6];
+  for (int k = 0; k < 6; ++k) v[k] = inertia->number(required(*inertia, names[k]));
+  Eigen::Matrix3d I;
+  I << v[0], v[1], v[2], v[1], v[3], v[4], v[2], v[4], v[5];
+  return placed_inertia<Scalar>(Scalar(m), frame.p, frame.R, I.template cast<Scalar>());
 }
 
 template <class Scalar>
@@ -194,6 +217,7 @@ RobotTpl<Scalar> read(const xml::Document& doc) {
     }
     const int b = builder.add_body(std::string(link.value_or("name", "")), parent_body, pose, link.location().line);
     link_body[it.link] = b;
+    if (const Element* in = link.child("inertial")) builder.set_inertia(b, inertial(*in, pose));
     if (it.joint >= 0 && joints[it.joint].type == "floating") {
       const JointRecord<Scalar>& J = joints[it.joint];
       robot.free_joints.push_back({b, J.name, false, Scalar(0), Scalar(0)});

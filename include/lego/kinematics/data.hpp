@@ -36,17 +36,28 @@ struct IkScratch {
   std::vector<int> free;             // the free joints of an active-set pass
 };
 
+// Scratch of inverse dynamics (dynamics/rnea.hpp): per joint's body, its spatial velocity (ω, v) and
+// acceleration (α, a) at the world origin and the spatial force (n, f) it passes to its parent.
+template <class S>
+struct DynamicsScratch {
+  explicit DynamicsScratch(int n)
+      : omega(std::size_t(n)), velocity(std::size_t(n)), alpha(std::size_t(n)), acceleration(std::size_t(n)),
+        moment(std::size_t(n)), force(std::size_t(n)) {}
+  std::vector<Vector3<S>> omega, velocity, alpha, acceleration, moment, force;
+};
+
 // The buffers the algorithms work in. Internal: their layout and meaning may change at any time;
 // read results through DataTpl's public members and joint_motion() only.
 template <class S>
 struct DataScratch {
   explicit DataScratch(int n)
-      : padded_motion(std::size_t(n)), theta(n), sin_theta(n), cos_theta(n), ik(n) {}
+      : padded_motion(std::size_t(n)), theta(n), sin_theta(n), cos_theta(n), ik(n), dynamics(n) {}
   // g_j of every joint (see DataTpl::joint_motion) in the layout fk() composes with.
   std::vector<PaddedMotion<S>> padded_motion;
   // Every joint's θ = q − reference and its sine and cosine, formed in one pass before composing.
   VectorX<S> theta, sin_theta, cos_theta;
   IkScratch<S> ik;
+  DynamicsScratch<S> dynamics;
 };
 
 // The error paths of the checks, out of line so that the checks cost a compare in the hot code.

@@ -4,6 +4,9 @@
 // Every joint is given by its world-frame axis and anchor at the reference configuration q = ref
 // (so the reference configuration is the zero of every joint's displacement θ = q - ref). Frames
 // (bodies, sites, points of interest) are attached to the last joint on their path from the base.
+// Optionally every joint's body carries mass properties (InertiaTpl, for dynamics/): the body joint j
+// moves, with everything rigidly fixed to it; a joint followed by another on the same file body
+// (a ball joint's first hinges) moves a massless body.
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -35,6 +38,33 @@ struct JointTpl {
   bool within_limits(Scalar q) const { return !limited || (q >= lower && q <= upper); }
 };
 
+// Mass properties of a rigid body, in world coordinates at the reference configuration.
+template <class Scalar>
+struct InertiaTpl {
+  Scalar mass = 0;
+  Vector3<Scalar> com = Vector3<Scalar>::Zero();         // centre of mass
+  Matrix3<Scalar> rotational = Matrix3<Scalar>::Zero();  // about the centre of mass, world axes
+
+  // Two bodies rigidly joined: masses add, the centre of mass is the weighted mean, the rotational
+  // inertias move to it by the parallel-axis theorem.
+  InertiaTpl operator+(const InertiaTpl& o) const {
+    InertiaTpl out;
+    out.mass = mass + o.mass;
+    if (!(out.mass > Scalar(0))) {  // massless, perhaps with inertia (MJCF mass="0" diaginertia): nothing moves it
+      out.com = com;
+      out.rotational = rotational + o.rotational;
+      return out;
+    }
+    out.com = (mass * com + o.mass * o.com) / out.mass;
+    auto shifted = [&](const InertiaTpl& b) {
+      const Vector3<Scalar> d = b.com - out.com;
+      return Matrix3<Scalar>(b.rotational + b.mass * (d.squaredNorm() * Matrix3<Scalar>::Identity() - d * d.transpose()));
+    };
+    out.rotational = shifted(*this) + shifted(o);
+    return out;
+  }
+};
+
 template <class Scalar>
 struct FrameTpl {
   std::string name;
@@ -60,12 +90,16 @@ class ModelTpl {
   using Joint = JointTpl<Scalar>;
   using Frame = FrameTpl<Scalar>;
 
+  using Inertia = InertiaTpl<Scalar>;
+
   ModelTpl() = default;
   // Validates and freezes the tree: parents precede children, axes are unit (normalised here,
   // an axis of zero length is an error), every number is finite, lower ≤ upper on limited joints,
-  // frames refer to existing joints. Throws InvalidArgument naming the offending joint or frame.
-  ModelTpl(std::vector<Joint> joints, std::vector<Frame> frames = {})
-      : joints_(std::move(joints)), frames_(std::move(frames)),
+  // frames refer to existing joints; inertias are none (a massless model) or one per joint, with a
+  // finite mass ≥ 0 and a finite symmetric rotational inertia. Throws InvalidArgument naming the
+  // offending joint or frame.
+  ModelTpl(std::vector<Joint> joints, std::vector<Frame> frames = {}, std::vector<Inertia> inertias = {})
+      : joints_(std::move(joints)), frames_(std::move(frames)), inertias_(std::move(inertias)),
         num_joints_(int(joints_.size())), num_frames_(int(frames_.size())) {
     const int n = num_joints_;
     path_offset_.assign(1, 0);
@@ -105,6 +139,19 @@ class ModelTpl {
       if (f.joint < -1 || f.joint >= n) throw InvalidArgument("frame '" + f.name + "': joint index out of range");
       if (!f.pose.R.allFinite() || !f.pose.p.allFinite()) throw InvalidArgument("frame '" + f.name + "': pose must be finite");
     }
+    if (!inertias_.empty() && int(inertias_.size()) != n)
+      throw InvalidArgument("model: " + std::to_string(inertias_.size()) + " inertias for " + std::to_string(n) +
+                            " joints (give none or one per joint)");
+    for (std::size_t j = 0; j < inertias_.size(); ++j) {
+      const Inertia& I = inertias_[j];
+      const std::string who = "the inertia of joint '" + joints_[j].name + "'";
+      if (!lego::is_finite(I.mass) || I.mass < Scalar(0)) throw InvalidArgument(who + ": mass must be finite and >= 0");
+      if (!I.com.allFinite() || !I.rotational.allFinite()) throw InvalidArgument(who + ": centre of mass and inertia must be finite");
+      using std::abs;
+      const Scalar scale = I.rotational.cwiseAbs().maxCoeff();
+      if (!((I.rotational - I.rotational.transpose()).cwiseAbs().maxCoeff() <= ScalarTraits<Scalar>::dummy_precision() * (Scalar(1) + scale)))
+        throw InvalidArgument(who + ": the rotational inertia must be symmetric");
+    }
   }
 
   int num_joints() const { return num_joints_; }
@@ -113,6 +160,11 @@ class ModelTpl {
   const Frame& frame(int f) const { return frames_[f]; }
   const std::vector<Joint>& joints() const { return joints_; }
   const std::vector<Frame>& frames() const { return frames_; }
+  // Whether the bodies carry mass properties (else every body is massless).
+  bool has_inertias() const { return !inertias_.empty(); }
+  // The mass properties of the body joint j moves (zero for a massless model).
+  Inertia inertia(int j) const { return inertias_.empty() ? Inertia{} : inertias_[std::size_t(j)]; }
+  const std::vector<Inertia>& inertias() const { return inertias_; }
 
   // The joints from the base to j inclusive, root first (those that move joint j's body).
   std::pair<const int*, const int*> path(int j) const {
@@ -149,7 +201,10 @@ class ModelTpl {
                         NewScalar(J.reference), J.limited, NewScalar(J.lower), NewScalar(J.upper)});
     std::vector<FrameTpl<NewScalar>> frames;
     for (const Frame& f : frames_) frames.push_back({f.name, f.joint, f.pose.template cast<NewScalar>()});
-    return ModelTpl<NewScalar>(std::move(joints), std::move(frames));
+    std::vector<InertiaTpl<NewScalar>> inertias;
+    for (const Inertia& I : inertias_)
+      inertias.push_back({NewScalar(I.mass), I.com.template cast<NewScalar>(), I.rotational.template cast<NewScalar>()});
+    return ModelTpl<NewScalar>(std::move(joints), std::move(frames), std::move(inertias));
   }
 
  private:
@@ -161,6 +216,7 @@ class ModelTpl {
   }
   std::vector<Joint> joints_;
   std::vector<Frame> frames_;
+  std::vector<Inertia> inertias_;
   std::vector<int> path_, path_offset_{0}, level_order_;
   std::vector<detail::ScrewConstants<Scalar>> screws_;
   // The sizes, kept (not recomputed from the vectors) as the cheap operands of every call's checks.
@@ -169,6 +225,7 @@ class ModelTpl {
 
 using Joint = JointTpl<double>;
 using Frame = FrameTpl<double>;
+using Inertia = InertiaTpl<double>;
 using Model = ModelTpl<double>;
 
 }  // namespace lego::kinematics

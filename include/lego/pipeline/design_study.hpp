@@ -120,6 +120,35 @@ struct DesignStudyTpl {
 };
 using DesignStudy = DesignStudyTpl<double>;
 
+// The terms of J of every evaluated design, for a Pareto front (opt/pareto.hpp): one column per
+// evaluation, rows Σ PA-MPJPE (mm), N_tot, and when asked the percentage of frames in collision C
+// and the peak torque T (N·m); +∞ in every row for a design that could not be scored. `labels` names
+// the rows.
+template <class S>
+MatrixX<S> study_terms(const DesignStudyTpl<S>& study, bool collisions, bool torques, std::vector<std::string>* labels = nullptr) {
+  const int m = 2 + int(collisions) + int(torques);
+  if (labels) {
+    *labels = {"Σ PA-MPJPE (mm)", "N_tot"};
+    if (collisions) labels->push_back("frames in collision (%)");
+    if (torques) labels->push_back("peak torque (N·m)");
+  }
+  MatrixX<S> out(m, Eigen::Index(study.evaluations.size()));
+  for (std::size_t i = 0; i < study.evaluations.size(); ++i) {
+    const ObjectiveValueTpl<S>& J = study.evaluations[i].J;
+    auto col = out.col(Eigen::Index(i));
+    if (!J.ok()) {
+      col.setConstant(ScalarTraits<S>::infinity());
+      continue;
+    }
+    int r = 0;
+    col[r++] = J.pa_mpjpe_sum_mm;
+    col[r++] = S(J.n_tot);
+    if (collisions) col[r++] = J.collision_percent;
+    if (torques) col[r++] = J.peak_torque;
+  }
+  return out;
+}
+
 // Searches method options.method's space for the design with the lowest J over `motions`, one run
 // per seed (run_seeds of the master seed), options.evaluations full evaluations each. Throws
 // InvalidArgument for no motions, runs < 1, a budget below VOO's initial design, or weights that do

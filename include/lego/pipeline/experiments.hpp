@@ -251,10 +251,10 @@ std::vector<S> oracle_samples(const LatentModelsTpl<S>& models, Method m, const 
 }
 
 // The cell of `cells` for method m on motion set `motion`, or nullptr.
-// Every run's best design scored again with `options` and self-collision checked (collisions on):
-// per cell, per run, its J and parts (value +∞ for a run that scored nothing). With options' own
-// feasibility off, checking changes nothing: value is the run's best exactly. Deterministic for any
-// thread count.
+// Every run's best design scored again with `options`, self-collision checked and torques computed
+// (collisions and torques on): per cell, per run, its J and parts (value +∞ for a run that scored
+// nothing). Checking and computing change nothing at λ_c = λ_τ = 0: value is the run's best exactly
+// when the runs had them off. Deterministic for any thread count.
 template <class S>
 std::vector<std::vector<ObjectiveValueTpl<S>>> rescore_best_designs(const LatentModelsTpl<S>& models,
                                                                    const std::vector<CellTpl<S>>& cells,
@@ -262,6 +262,7 @@ std::vector<std::vector<ObjectiveValueTpl<S>>> rescore_best_designs(const Latent
                                                                    const ObjectiveOptionsTpl<S>& options, int threads) {
   ObjectiveOptionsTpl<S> checked = options;
   checked.collisions = true;
+  checked.torques = true;
   std::vector<std::vector<ObjectiveValueTpl<S>>> out(cells.size());
   std::vector<std::pair<std::size_t, std::size_t>> jobs;
   for (std::size_t c = 0; c < cells.size(); ++c) {
@@ -269,7 +270,7 @@ std::vector<std::vector<ObjectiveValueTpl<S>>> rescore_best_designs(const Latent
     for (std::size_t k = 0; k < cells[c].runs.size(); ++k) jobs.push_back({c, k});
   }
   parallel_for(int(jobs.size()), threads, [&](int i, int) {
-    const auto [c, k] = jobs[std::size_t(i)];
+    const std::size_t c = jobs[std::size_t(i)].first, k = jobs[std::size_t(i)].second;  // not bindings: a lambda uses c
     const RunResultTpl<S>& r = cells[c].runs[k];
     const auto set = std::find_if(sets.begin(), sets.end(), [&](const MotionSetTpl<S>& m) { return m.name == cells[c].motion; });
     if (set == sets.end()) throw InvalidArgument("rescore_best_designs: no motion set '" + cells[c].motion + "'");

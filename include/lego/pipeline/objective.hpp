@@ -4,7 +4,10 @@
 // With feasibility on (ObjectiveOptions::collisions), every design is dressed in its link volumes
 // (design/link_volumes.hpp), each frame's self-collision is checked, and J gains λ_c · C with C the
 // percentage of frames in collision (summed over the motions like PA-MPJPE); λ_c = 0 and collisions
-// off is the paper's J.
+// off is the paper's J. With ObjectiveOptions::torques, every design is also given its link volumes'
+// mass at a stated size and the joint torques along each retargeted motion are computed
+// (dynamics/trajectory.hpp); J gains λ_τ · T with T the motions' peak torques (N·m), weighted and
+// summed (docs/dynamics.md).
 //
 // PA-MPJPE is taken over the 6 JOI (shoulders, elbows, wrists). The base and the neck are left out:
 // the base is the origin of both the human (pelvis frame) and the robot, so it only adds a point the
@@ -25,6 +28,7 @@
 #include "lego/design/decode.hpp"
 #include "lego/design/joint_ranges.hpp"
 #include "lego/design/link_volumes.hpp"
+#include "lego/dynamics/trajectory.hpp"
 #include "lego/kinematics/model.hpp"
 #include "lego/metrics/mpjpe.hpp"
 #include "lego/retarget/human.hpp"
@@ -46,6 +50,12 @@ struct ObjectiveOptionsTpl {
   // The dataset's joint ranges (design/joint_ranges.hpp) instead of ±150° for every design decoded
   // on the way to J (objective of a design vector, evaluate_method, design studies: prepare_design).
   std::optional<design::JointRangesTpl<Scalar>> ranges;
+  // Joint torques: the design as a body of its link volumes (density volumes.density) with a
+  // base-to-neck of torque_base_to_neck metres (the paper's hardware: 124 mm), gravity −9.81 along z;
+  // λ_τ in mm per N·m of peak torque.
+  bool torques = false;
+  Scalar torque_base_to_neck = Scalar(0.124);
+  Scalar lambda_torque = Scalar(0);
   retarget::RetargetOptionsTpl<Scalar> retarget;
 };
 using ObjectiveOptions = ObjectiveOptionsTpl<double>;
@@ -61,6 +71,10 @@ struct MotionScoreTpl {
   // fraction of the design's base-to-neck length (+∞ without pairs).
   int collision_frames = 0;
   Scalar min_clearance = ScalarTraits<Scalar>::infinity();
+  // With ObjectiveOptions::torques: the largest |τ| of any joint over the interior frames (N·m), and
+  // the joint that needs it (-1: none).
+  Scalar peak_torque = 0;
+  int peak_torque_joint = -1;
 
   // The percentage of frames in collision (the objective's C of this motion).
   Scalar collision_percent() const { return frames > 0 ? Scalar(100) * Scalar(collision_frames) / Scalar(frames) : Scalar(0); }
@@ -73,6 +87,7 @@ struct ObjectiveValueTpl {
   Scalar value = ScalarTraits<Scalar>::infinity();
   Scalar pa_mpjpe_sum_mm = ScalarTraits<Scalar>::infinity();
   Scalar collision_percent = 0;  // C: the motions' percentages of frames in collision, weighted and summed
+  Scalar peak_torque = 0;        // T: the motions' peak torques (N·m), weighted and summed
   int n_tot = 0;
   std::vector<MotionScoreTpl<Scalar>> motions;  // in the order of the motion set
   std::string failure;                          // empty when value is finite
@@ -87,6 +102,10 @@ template <class Scalar>
 struct ObjectiveWorkspaceTpl {
   std::optional<retarget::RetargetWorkspaceTpl<Scalar>> retarget;
   std::vector<retarget::RetargetResultTpl<Scalar>> results;  // per motion, after objective()
+  // With ObjectiveOptions::torques: the current design's body model, its Data, the last torques.
+  std::optional<kinematics::ModelTpl<Scalar>> body;
+  std::optional<kinematics::DataTpl<Scalar>> body_data;
+  dynamics::TrajectoryTorquesTpl<Scalar> torques;
 };
 using ObjectiveWorkspace = ObjectiveWorkspaceTpl<double>;
 
@@ -112,16 +131,20 @@ namespace detail {
 // motion by motion in order, plus λ_joint · n_tot; +∞ with a reason when it is not finite.
 template <class S>
 void finish_objective(ObjectiveValueTpl<S>& J, const ObjectiveOptionsTpl<S>& options) {
-  S sum(0), collisions(0);
+  S sum(0), collisions(0), torque(0);
   for (std::size_t m = 0; m < J.motions.size(); ++m) {
     const S w = options.weights.empty() ? S(1) : options.weights[m];
     sum += w * J.motions[m].pa_mpjpe_mm;
     collisions += w * J.motions[m].collision_percent();
+    torque += w * J.motions[m].peak_torque;
   }
   J.pa_mpjpe_sum_mm = sum;
   J.collision_percent = collisions;
+  J.peak_torque = torque;
   S value = sum + options.lambda_joint * S(J.n_tot);
-  if (options.lambda_collision != S(0)) value += options.lambda_collision * collisions;  // exactly the paper's J at 0
+  // Added only when weighted: exactly the paper's J at λ = 0.
+  if (options.lambda_collision != S(0)) value += options.lambda_collision * collisions;
+  if (options.lambda_torque != S(0)) value += options.lambda_torque * torque;
   if (!std::isfinite(value)) {
     J.failure = "non-finite objective";
     return;
@@ -137,6 +160,10 @@ void check_objective_options(const ObjectiveOptionsTpl<S>& options, std::size_t 
   require(std::isfinite(options.lambda_collision) && options.lambda_collision >= S(0), "objective: lambda_collision must be finite and >= 0");
   require(options.collisions || (!options.retarget.collision.enabled && options.lambda_collision == S(0)),
           "objective: collision avoidance and lambda_collision need collisions on");
+  require(std::isfinite(options.lambda_torque) && options.lambda_torque >= S(0), "objective: lambda_torque must be finite and >= 0");
+  require(options.torques || options.lambda_torque == S(0), "objective: lambda_torque needs torques on");
+  require(!options.torques || (options.torque_base_to_neck > S(0) && std::isfinite(options.torque_base_to_neck)),
+          "objective: torque_base_to_neck must be positive");
   require(options.weights.empty() || options.weights.size() == count, "objective: one weight per motion expected");
   for (S w : options.weights) require(w >= S(0) && std::isfinite(w), "objective: motion weights must be finite and >= 0");
 }
@@ -153,6 +180,11 @@ ObjectiveValueTpl<S> objective(const kinematics::ModelTpl<S>& model, int n_tot, 
   else
     ws.retarget.emplace(model);
   if (ws.results.size() != count) ws.results.resize(count);
+  if (options.torques) {
+    ws.body_data.reset();
+    ws.body.emplace(design::design_dynamic_model(model, S(options.torque_base_to_neck / design::base_to_neck_length(model)), options.volumes));
+    ws.body_data.emplace(*ws.body);
+  }
   ObjectiveValueTpl<S> J;
   J.n_tot = n_tot;
   J.motions.resize(count);
@@ -172,6 +204,14 @@ ObjectiveValueTpl<S> objective(const kinematics::ModelTpl<S>& model, int n_tot, 
     if (options.collisions) {
       score.collision_frames = r.collision_frames;
       score.min_clearance = r.min_clearance() / design::base_to_neck_length(model);
+    }
+    if (options.torques && model.num_joints() > 0) {
+      dynamics::trajectory_torques(*ws.body, *ws.body_data, r.joints, motions[m].frame_time, dynamics::standard_gravity<S>(), ws.torques);
+      if (ws.torques.num_samples() > 0) {
+        Eigen::Index joint = 0;
+        score.peak_torque = ws.torques.peak.maxCoeff(&joint);
+        score.peak_torque_joint = int(joint);
+      }
     }
   }
   finish_objective(J, options);

@@ -5,13 +5,16 @@
 // (design/link_volumes.hpp: a capsule from each body to its children and to the JOI sites it
 // carries), with an <exclude> for every body pair they make touch at the A-pose, so MuJoCo checks the
 // pairs lego checks. A sphere per body gives every moving body mass and draws the joint; it does not
-// collide. Lengths are scaled so the base-to-neck distance (neck = midpoint of the shoulder JOI,
+// collide. Every moving body's <inertial> is design/link_volumes.hpp's design_dynamic_model: the mass
+// properties of its geoms at MuJoCo's default density, exactly. Lengths are scaled so the base-to-neck distance (neck = midpoint of the shoulder JOI,
 // docs/retargeting.md) is `base_to_neck` metres: the paper's hardware section uses 124 mm.
 #include <cmath>
 #include <string>
 #include <vector>
 
 #include <Eigen/Core>
+#include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
 
 #include "lego/core/error.hpp"
 #include "lego/core/number.hpp"
@@ -35,6 +38,20 @@ namespace detail {
 template <class S>
 std::string mjcf_vec(const Vector3<S>& v) {
   return format_number(double(v.x())) + " " + format_number(double(v.y())) + " " + format_number(double(v.z()));
+}
+// The <inertial> of a body at `origin` (its frame keeps the world orientation) with mass properties I:
+// principal axes and moments, so MuJoCo takes them as they are (it would diagonalise a full inertia
+// to an absolute 1e-12, coarse for a small robot's 1e-5 kg·m²).
+template <class S>
+std::string mjcf_inertial(const kinematics::InertiaTpl<S>& I, const Vector3<S>& origin) {
+  const Eigen::SelfAdjointEigenSolver<Matrix3<double>> eig(I.rotational.template cast<double>());
+  Matrix3<double> R = eig.eigenvectors();
+  if (R.determinant() < 0) R.col(2) = -R.col(2);
+  const Eigen::Quaterniond q(R);
+  const Eigen::Vector3d d = eig.eigenvalues();
+  return "<inertial pos=\"" + mjcf_vec(Vector3<S>(I.com - origin)) + "\" quat=\"" + format_number(q.w()) + " " + format_number(q.x()) +
+         " " + format_number(q.y()) + " " + format_number(q.z()) + "\" mass=\"" + format_number(double(I.mass)) +
+         "\" diaginertia=\"" + format_number(d.x()) + " " + format_number(d.y()) + " " + format_number(d.z()) + "\"/>";
 }
 }  // namespace detail
 
@@ -72,8 +89,9 @@ std::string design_mjcf(const kinematics::ModelTpl<S>& model, const std::string&
   }
   for (int f = 0; f < model.num_frames(); ++f) sites[std::size_t(model.frames()[std::size_t(f)].joint + 1)].push_back(f);
   const geometry::CollisionModelTpl<S> collision = design::design_collision_model(model, volumes);
+  const kinematics::ModelTpl<S> dynamic = design::design_dynamic_model(model, scale, volumes);
   for (int c = 0; c < collision.num_capsules(); ++c) capsules[std::size_t(collision.capsules()[std::size_t(c)].joint + 1)].push_back(c);
-  const double radius = double(scale * design::link_radius(model, volumes)), ball = 1.5 * radius;
+  const double radius = double(scale * design::link_radius(model, volumes)), ball = design::joint_ball_factor * radius;
   using V = Vector3<S>;
   auto origin = [&](int node) -> V { return node == 0 ? V(V::Zero()) : V(scale * model.joints()[std::size_t(node - 1)].anchor); };
   std::string out;
@@ -109,6 +127,7 @@ std::string design_mjcf(const kinematics::ModelTpl<S>& model, const std::string&
       out += pad + "  <joint name=\"" + J.name + "\" axis=\"" + detail::mjcf_vec(J.axis) + "\"";
       if (J.limited) out += " range=\"" + format_number(double(J.lower)) + " " + format_number(double(J.upper)) + "\"";
       out += "/>\n";
+      out += pad + "  " + detail::mjcf_inertial(dynamic.inertia(it.node - 1), o) + "\n";
     }
     out += pad + "  <geom type=\"sphere\" size=\"" + format_number(ball) + "\" contype=\"0\" conaffinity=\"0\" group=\"1\"/>\n";
     for (int c : capsules[std::size_t(it.node)]) {

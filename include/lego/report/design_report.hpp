@@ -14,6 +14,7 @@
 #include "lego/pipeline/design_study.hpp"
 #include "lego/pipeline/user_motion.hpp"
 #include "lego/plot/svg.hpp"
+#include "lego/report/pareto_svg.hpp"
 #include "lego/stats/summary.hpp"
 
 namespace lego::report {
@@ -63,6 +64,18 @@ std::string evaluations_csv(const pipeline::DesignStudyTpl<S>& study, const std:
 }
 
 // Everything report.md says, gathered by the caller.
+// The Pareto front of a study's evaluated designs (pipeline::study_terms: Σ PA-MPJPE, N_tot, and C
+// and T when scored), drawn as Σ PA-MPJPE against N_tot, or against the peak torque when torques were
+// scored; the best design by J ringed.
+template <class S>
+std::string study_pareto_svg(const pipeline::DesignStudyTpl<S>& study, bool collisions, bool torques, const std::string& title) {
+  std::vector<std::string> labels;
+  const MatrixX<S> terms = pipeline::study_terms(study, collisions, torques, &labels);
+  const auto* best = study.best();
+  const Eigen::Index chosen = best ? Eigen::Index(best - study.evaluations.data()) : -1;
+  return pareto_svg(terms.template cast<double>(), labels, 0, torques ? int(terms.rows()) - 1 : 1, chosen, title);
+}
+
 template <class S>
 struct DesignReportTpl {
   std::string command;                                  // the command line

@@ -139,7 +139,7 @@ std::string design_urdf(const kinematics::ModelTpl<S>& model, const std::string&
   require(scale > 0 && std::isfinite(scale), "design_urdf: scale must be positive and finite");
   require(!name.empty(), "design_urdf: the robot name must not be empty (urdfdom requires one)");
   // design_mjcf's link volumes (metres), so the twins look and collide alike.
-  const S radius = scale * design::link_radius(model, volumes), ball = S(1.5) * radius;
+  const S radius = scale * design::link_radius(model, volumes), ball = S(design::joint_ball_factor) * radius;
   const S min_link = scale * (volumes.min_length_fraction * design::link_length_scale(model));
   const int n = model.num_joints();
   std::set<std::string> names{"base"};

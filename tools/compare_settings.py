@@ -1,14 +1,15 @@
 #!/usr/bin/env python3
-"""docs/feasibility.md's tables of the paper's experiment with feasibility on.
+"""The tables of docs/feasibility.md and docs/dynamics.md: the paper's experiment in two settings.
 
-tools/feasibility_tables.py PAPER_DIR FEASIBLE_DIR
+tools/compare_settings.py LABEL_A=DIR_A LABEL_B=DIR_B
 
-PAPER_DIR holds a `reproduce_paper --methods screw_isoae,baseline,dh_isoae` run, FEASIBLE_DIR the
-same with --feasibility; both have best_designs.csv (every run's best design scored again with
-self-collision checked). Prints, in markdown, per method and motion set: the mean ± std of the best
-J, the mean Σ PA-MPJPE, the mean N_tot and the mean percentage of frames in collision (C), paper
-setting then feasibility on; then the one-sided exact Mann-Whitney p that Screw + IsoAE's best J is
-lower than each other method's (scipy), in both settings, and the methods ordered by mean J.
+DIR_A and DIR_B hold `reproduce_paper --methods screw_isoae,baseline,dh_isoae` runs in two settings
+(e.g. the paper's and --feasibility, or --torque-weight); both have best_designs.csv (every run's
+best design scored again with self-collision checked and torques computed). Prints, in markdown, per
+method and motion set: the mean ± std of the best J, and A → B the means of Σ PA-MPJPE, N_tot, the
+percentage of frames in collision (C, per motion) and the peak torque (T, per motion, N·m); then the
+one-sided exact Mann-Whitney p that Screw + IsoAE's best J is lower than each other method's
+(scipy), in both settings, and the methods ordered by mean J on the set.
 """
 import csv
 import statistics as st
@@ -33,12 +34,13 @@ def column(rows, name):
 
 
 def main(argv):
-    if len(argv) != 2:
+    if len(argv) != 2 or any("=" not in a for a in argv):
         sys.exit(__doc__)
-    paper, feasible = load(argv[0]), load(argv[1])
+    (la, da), (lb, db) = (a.split("=", 1) for a in argv)
+    paper, feasible = load(da), load(db)
     methods = [m for m in LABELS if any(k[0] == m for k in paper)]
-    print("| method | motion | J (paper) | J (feasible) | Σ PA-MPJPE mm | N_tot | frames in collision % |")
-    print("|---|---|---:|---:|---:|---:|---:|")
+    print(f"| method | motion | J ({la}) | J ({lb}) | Σ PA-MPJPE mm | N_tot | frames in collision % | peak torque N·m |")
+    print("|---|---|---:|---:|---:|---:|---:|---:|")
     for m in methods:
         for s in SETS:
             a, b = paper[(m, s)], feasible[(m, s)]
@@ -48,11 +50,12 @@ def main(argv):
             # C of the set sums its three motions: per motion on average, as the single motions.
             per = 3 if s == "set" else 1
             cp = f"{st.mean(column(a, 'collision_percent')) / per:.1f} → {st.mean(column(b, 'collision_percent')) / per:.1f}"
-            print(f"| {LABELS[m]} | {s} | {st.mean(ja):.1f} ± {st.stdev(ja):.1f} | {st.mean(jb):.1f} ± {st.stdev(jb):.1f} | {pa} | {nt} | {cp} |")
+            tq = f"{st.mean(column(a, 'peak_torque_Nm')) / per:.3f} → {st.mean(column(b, 'peak_torque_Nm')) / per:.3f}"
+            print(f"| {LABELS[m]} | {s} | {st.mean(ja):.1f} ± {st.stdev(ja):.1f} | {st.mean(jb):.1f} ± {st.stdev(jb):.1f} | {pa} | {nt} | {cp} | {tq} |")
     print()
     print("| setting | other method | " + " | ".join(f"p ({s})" for s in SETS) + " | order by mean J (set) |")
     print("|---|---|" + "---:|" * len(SETS) + "---|")
-    for name, rows in (("paper", paper), ("feasible", feasible)):
+    for name, rows in ((la, paper), (lb, feasible)):
         order = " < ".join(LABELS[m] for m in sorted(methods, key=lambda m: st.mean(column(rows[(m, "set")], "J"))))
         for other in methods:
             if other == "screw_isoae":

@@ -6,6 +6,7 @@ cmake_minimum_required(VERSION 3.16)  # policies of a script run with -P
 #  - the same bytes for 1 and 2 threads and, when MPI is there, for `mpirun -np 2`;
 #  - MuJoCo loads best.xml (when found), check_urdf accepts best.urdf (when found), and lego reads
 #    both into the same joints (inspect_model --csv: names, parents, axes, anchors, limits);
+#  - --collisions on --torque on: every file, the torque column, the front in pareto.svg;
 #  - --latent FILE from train_latent is searched; a model of the wrong shape is an error naming it;
 #  - misuse exits 2, a file it cannot read exits 1 naming the file.
 # cmake -DEXE=design_robot -DINSPECT=inspect_model -DTRAIN=train_latent [-DMUJOCO_LOAD=..] [-DCHECK_URDF=..] [-DMPIRUN=..]
@@ -35,7 +36,7 @@ endif()
 file(STRINGS "${WORK_DIR}/one/evaluations.csv" lines)
 list(LENGTH lines n)
 list(GET lines 0 header)
-if(NOT n EQUAL 21 OR NOT header MATCHES "^seed,index,J,z1,z2,pa_mpjpe_sum_mm,n_tot,wave_pa_mpjpe_mm,wave_mpjpe_mm,wave_ik_not_converged,swim_pa_mpjpe_mm,")
+if(NOT n EQUAL 21 OR NOT header MATCHES "^seed,index,J,z1,z2,pa_mpjpe_sum_mm,n_tot,collision_percent,peak_torque_Nm,wave_pa_mpjpe_mm,wave_mpjpe_mm,wave_ik_not_converged,swim_pa_mpjpe_mm,")
   message(FATAL_ERROR "evaluations.csv: expected a header and 20 lines, got ${n} lines, header '${header}'")
 endif()
 
@@ -65,6 +66,27 @@ expect_exit(0 "${INSPECT}" --csv "${WORK_DIR}/one/best.urdf")
 string(REGEX REPLACE "(^|\n)([^,\n]*,[^,\n]*,)[^,\n]*," "\\1\\2," out "${out}")
 if(NOT mjcf STREQUAL out)
   message(FATAL_ERROR "lego reads different joints from best.xml and best.urdf:\n${mjcf}\n---\n${out}")
+endif()
+
+# --collisions on --torque on: feasible designs, torques in J; every term in evaluations.csv, the front
+# in pareto.svg, and a best.xml MuJoCo loads.
+expect_exit(0 "${EXE}" --motion dance --collisions on --torque on --seeds 1 --evaluations 6 --quiet --out "${WORK_DIR}/feasible")
+foreach(f ${files})
+  expect_file("${WORK_DIR}/feasible/${f}")
+endforeach()
+file(STRINGS "${WORK_DIR}/feasible/evaluations.csv" feasible)
+list(GET feasible 1 first)
+string(REPLACE "," ";" first "${first}")
+list(GET first 8 torque)
+if(NOT torque GREATER 0)
+  message(FATAL_ERROR "--torque on: expected a peak torque in evaluations.csv, got '${torque}'")
+endif()
+file(READ "${WORK_DIR}/feasible/pareto.svg" svg)
+if(NOT svg MATCHES "class=\"chosen\"" OR NOT svg MATCHES "peak torque")
+  message(FATAL_ERROR "pareto.svg: expected the chosen design ringed on a peak-torque axis")
+endif()
+if(MUJOCO_LOAD)
+  expect_exit(0 "${MUJOCO_LOAD}" "${WORK_DIR}/feasible/best.xml")
 endif()
 
 # --latent: a model from train_latent replaces the paper's; the baseline has none.

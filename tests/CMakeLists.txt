@@ -43,13 +43,12 @@ endif()
 lego_add_test(test_stats)
 lego_add_test(test_geometry)
 lego_add_test(test_plot)
-# opt/: VOO on standard functions against random search; minimize() evaluates batches on std::threads.
+# opt/: VOO on standard functions against random search; minimize() evaluates batches on std::threads;
+# opt/pareto.hpp + report/pareto_svg.hpp (in test_voo): fronts and ranks against brute force.
 find_package(Threads REQUIRED)
 lego_add_test(test_voo LIBS Threads::Threads)
 # opt/cmaes.hpp: CMA-ES against its textbook behaviour on standard functions and against uniform search.
 lego_add_test(test_cmaes LIBS Threads::Threads)
-# opt/pareto.hpp + report/pareto_svg.hpp: fronts and ranks against brute force and their definition.
-lego_add_test(test_pareto)
 lego_add_test(test_bvh)
 # retarget/ + pipeline/objective: own-motion recovery, the CMU motions' human side, objective threads;
 # retarget/skeleton.hpp: BVH naming families, map files, units (the shared motions renamed and
@@ -69,19 +68,14 @@ lego_add_test(test_curation)
 if(LEGO_BUILD_EXAMPLES)
   add_dependencies(test_inspect_model inspect_model)  # runs <build>/examples/inspect_model
 endif()
+# test_mujoco_models also holds dynamics/rnea on the readers' masses against MuJoCo's inverse dynamics
+# (random trees, primitive geoms, the shared and wild robots); without MuJoCo the random trees'
+# read-back runs.
 if(TARGET mujoco::mujoco)
   lego_add_test(test_mujoco_models LIBS mujoco::mujoco)
   target_compile_definitions(test_mujoco_models PRIVATE LEGO_HAVE_MUJOCO=1)
 else()
   lego_add_test(test_mujoco_models)
-endif()
-# dynamics/rnea on the readers' masses against MuJoCo's inverse dynamics (random trees, primitive
-# geoms, the shared and wild robots); without MuJoCo only the random trees' read-back runs.
-if(TARGET mujoco::mujoco)
-  lego_add_test(test_dynamics_mujoco LIBS mujoco::mujoco)
-  target_compile_definitions(test_dynamics_mujoco PRIVATE LEGO_HAVE_MUJOCO=1)
-else()
-  lego_add_test(test_dynamics_mujoco)
 endif()
 # design/: screw and DH features, decoding, mirroring (round trips on synthetic and curated robots).
 lego_add_test(test_design)

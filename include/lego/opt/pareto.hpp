@@ -73,8 +73,7 @@ bool dominates(const Eigen::MatrixBase<DA>& a, const Eigen::MatrixBase<DB>& b) {
           "dominates: a and b must be vectors of one size m >= 1");
   using Scalar = typename DA::Scalar;
   MatrixX<Scalar> ab(a.rows(), 2);
-  ab.col(0) = a;
-  ab.col(1) = b.template cast<Scalar>();
+  for (Eigen::Index i = 0; i < a.rows(); ++i) ab(i, 0) = a(i), ab(i, 1) = Scalar(b(i));  // element-wise: no packet store GCC misreads
   detail::require_objectives(ab, "dominates");
   return detail::dominates_column(ab, 0, detail::scored(ab, 0), 1, detail::scored(ab, 1));
 }

@@ -17,9 +17,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <limits>
-#include <sstream>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -33,6 +31,7 @@
 #include "lego/design/decode.hpp"
 #include "lego/design/detail/reflection.hpp"
 #include "lego/design/taxonomy.hpp"
+#include "lego/io/xml.hpp"  // read_file
 
 namespace lego::design {
 
@@ -182,11 +181,7 @@ JointRangesTpl<S> parse_joint_ranges(std::string_view text, const std::string& s
 // or parsed.
 template <class S = double>
 JointRangesTpl<S> load_joint_ranges(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ParseError(path, 0, 0, "cannot open the file");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return parse_joint_ranges<S>(s.str(), path);
+  return parse_joint_ranges<S>(io::xml::read_file(path), path);
 }
 
 }  // namespace lego::design

@@ -62,6 +62,7 @@ class CollisionModelTpl {
     }
     auto parent = [&](int j) { return j < 0 ? -2 : model.joint(j).parent; };
     const int n = int(capsules_.size());
+    std::vector<std::array<int, 2>> candidates;  // pairs past the tree filter, before the exclusions are known
     for (int i = 0; i < n; ++i)
       for (int k = i + 1; k < n; ++k) {
         const int a = capsules_[std::size_t(i)].joint, b = capsules_[std::size_t(k)].joint;
@@ -70,15 +71,13 @@ class CollisionModelTpl {
         const Scalar d = capsule_distance(capsules_[std::size_t(i)].capsule, capsules_[std::size_t(k)].capsule).distance;
         if (d <= options.exclude_within)
           if (std::find(excluded_.begin(), excluded_.end(), body) == excluded_.end()) excluded_.push_back(body);
-        candidates_.push_back({i, k});
+        candidates.push_back({i, k});
       }
     std::sort(excluded_.begin(), excluded_.end());
-    for (const auto& pk : candidates_) {
+    for (const auto& pk : candidates) {
       const int a = capsules_[std::size_t(pk[0])].joint, b = capsules_[std::size_t(pk[1])].joint;
       if (!std::binary_search(excluded_.begin(), excluded_.end(), Body{std::min(a, b), std::max(a, b)})) pairs_.push_back(pk);
     }
-    candidates_.clear();
-    candidates_.shrink_to_fit();
   }
 
   const std::vector<BodyCapsuleTpl<Scalar>>& capsules() const { return capsules_; }
@@ -93,7 +92,7 @@ class CollisionModelTpl {
 
  private:
   std::vector<BodyCapsuleTpl<Scalar>> capsules_;
-  std::vector<std::array<int, 2>> pairs_, candidates_;
+  std::vector<std::array<int, 2>> pairs_;
   std::vector<Body> excluded_;
   int num_joints_ = 0;
 };

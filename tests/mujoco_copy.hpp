@@ -1,9 +1,11 @@
 #pragma once
 // For the MuJoCo comparisons only (tests and bench_io), never for lego: a copy of a robot file
 // that MuJoCo 2.2.2 accepts. It keeps exactly what shapes the kinematic tree (bodies, their
-// poses, joints, default classes of joints, compiler angle/eulerseq) and drops what 2.2.2 rejects
-// or cannot load: meshes and all geometry, assets, actuators, sensors, tendons, equality
-// constraints, options, newer attributes. Includes are inlined, each <frame> becomes a joint-less
+// poses, joints, default classes of joints, compiler angle/eulerseq) and the actuators on joints
+// with what bounds their force (transmission, class, gear, ranges and limited flags, gain, bias and
+// dynamics types, kp / kv / area / diameter / range; their defaults too), and drops what 2.2.2
+// rejects or cannot load: meshes and all geometry, assets, other actuators, sensors, tendons,
+// equality constraints, options, newer attributes. Includes are inlined, each <frame> becomes a joint-less
 // body named "__frame_N" carrying the same pos/orientation/childclass, every body gets a unit
 // inertial, and autolimits is made explicit. URDF: links lose visual/collision (unit inertial),
 // joints keep origin/axis/parent/child/limit, plus a <mujoco><compiler fusestatic="false"/> block.
@@ -137,6 +139,14 @@ class MujocoCopy {
       tree(c);
       out_ += "</worldbody>\n";
     });
+    each(root, [&](const xml::Element& c) {
+      if (c.name() != "actuator") return;
+      out_ += "<actuator>\n";
+      each(c, [&](const xml::Element& a) {
+        if (a.attribute("joint") || a.attribute("jointinparent")) actuator(a);
+      });
+      out_ += "</actuator>\n";
+    });
     out_ += "</mujoco>\n";
   }
   void defaults(const xml::Element& d) {
@@ -154,9 +164,28 @@ class MujocoCopy {
         out_ += "<geom";
         keep_geom_attributes(c);
         out_ += "/>\n";
+      } else {
+        actuator(c);
       }
     });
     out_ += "</default>\n";
+  }
+  // An actuator element of MuJoCo 2.2.2 (in <actuator> or <default>) with what bounds its force;
+  // nothing for other elements.
+  void actuator(const xml::Element& a) {
+    const std::string_view n = a.name();
+    if (n != "general" && n != "motor" && n != "position" && n != "velocity" && n != "intvelocity" && n != "damper" &&
+        n != "cylinder" && n != "muscle")
+      return;
+    out_ += "<" + std::string(n);
+    keep(a, {"name", "class", "joint", "jointinparent", "gear", "ctrllimited", "ctrlrange", "forcelimited", "forcerange"});
+    if (n == "general") keep(a, {"gaintype", "biastype", "dyntype", "gainprm"});
+    if (n == "position" || n == "intvelocity") keep(a, {"kp"});
+    if (n == "intvelocity") keep(a, {"actrange"});
+    if (n == "velocity" || n == "damper") keep(a, {"kv"});
+    if (n == "cylinder") keep(a, {"area", "diameter"});
+    if (n == "muscle") keep(a, {"range"});
+    out_ += "/>\n";
   }
   static std::string num(double v) {
     char buf[32];

@@ -171,6 +171,13 @@ BOOST_AUTO_TEST_CASE(default_classes_childclass_and_class) {
   BOOST_TEST((J("o").type == lego::kinematics::JointType::revolute));  // class='main' overrides childclass
   BOOST_CHECK_THROW(parse_mjcf("<mujoco><worldbody><body><joint class='nope'/></body></worldbody></mujoco>", "x.xml"),
                     lego::ParseError);
+  // A nested class inherits what its parent writes after it too (MuJoCo reads a class's own elements
+  // before its nested classes).
+  const Robot late = parse_mjcf("<mujoco><compiler angle='radian'/><default><default class='c'/><joint range='-1 0.5'/>"
+                                "</default><worldbody><body><joint name='j' class='c'/></body></worldbody></mujoco>",
+                                "late.xml");
+  BOOST_TEST(late.model.joint(0).limited);
+  BOOST_TEST(late.model.joint(0).upper == 0.5);
 }
 
 BOOST_AUTO_TEST_CASE(frames_compose_into_their_children) {
@@ -435,3 +442,131 @@ BOOST_AUTO_TEST_CASE(bad_mass_properties_name_the_line) {
 }
 
 }  // namespace inertial_cases
+
+// JointSource::effort from <actuator>: |gear| × the actuator's force bound, as MuJoCo 2.2.2 compiles the
+// settings (the expected values are MuJoCo's actuator_gear, ctrlrange and forcerange on the same files).
+namespace effort_cases {
+
+// The effort of joint `name` in a robot with a hinge j, a slide s, a ball b (free base) and `rest`.
+double effort_of(const std::string& actuators, const std::string& name = "j", const std::string& head = "") {
+  const Robot r = parse_mjcf("<mujoco>" + head + R"(<worldbody>
+      <body name='base'><freejoint name='root'/>
+        <body name='a' childclass='arm'><joint name='j'/>
+          <body name='c'><joint name='s' type='slide'/><body name='d'><joint name='b' type='ball'/></body></body>
+        </body>
+      </body></worldbody><actuator>)" + actuators + "</actuator></mujoco>",
+                             "effort.xml");
+  const int j = r.model.find_joint(name);
+  BOOST_TEST_REQUIRE(j >= 0);
+  return r.sources[std::size_t(j)].effort;
+}
+const std::string arm_class = "<default><default class='arm'><motor ctrlrange='-1 1'/></default></default>";
+
+BOOST_AUTO_TEST_CASE(motor_ctrlrange_forcerange_and_gear) {
+  BOOST_TEST(effort_of("<motor joint='j' ctrlrange='-2 3' gear='5'/>", "j", arm_class) == 15.0);
+  BOOST_TEST(effort_of("<motor joint='j' forcerange='-7 4' gear='-2'/>", "j", arm_class) == 14.0);
+  BOOST_TEST(effort_of("<motor joint='s' ctrlrange='-10 10' forcerange='-3 2'/>", "s", arm_class) == 3.0);  // N
+  // The control's force clamped to forcerange: in [0, 0.5] here, tighter than either range alone.
+  BOOST_TEST(effort_of("<motor joint='j' ctrlrange='0 1' forcerange='-5 0.5'/>", "j", arm_class) == 0.5);
+  // gear has up to six numbers; a hinge uses the first.
+  BOOST_TEST(effort_of("<motor joint='j' ctrlrange='-1 1' gear='3 1 2 0 0 0'/>", "j", arm_class) == 3.0);
+  BOOST_CHECK_THROW(effort_of("<motor joint='j' ctrlrange='-1 1' gear='3 1 2 0 0 0 7'/>", "j", arm_class), lego::ParseError);
+  BOOST_TEST(effort_of("<motor joint='j'/>", "j", arm_class) == 0.0);  // no bound stated
+  // Two actuators on one joint: MuJoCo adds their forces, so their bounds add.
+  BOOST_TEST(effort_of("<motor joint='j' ctrlrange='-2 2'/><motor joint='j' forcerange='-1 1' gear='3'/>", "j", arm_class) == 5.0);
+  BOOST_TEST(effort_of("<motor joint='s' ctrlrange='-2 2'/>", "j", arm_class) == 0.0);  // another joint's
+}
+
+BOOST_AUTO_TEST_CASE(servos_are_bounded_by_forcerange_only) {
+  // force = kp (ctrl − q): the control range does not bound it.
+  BOOST_TEST(effort_of("<position joint='j' kp='100' ctrlrange='-1 1'/>", "j", arm_class) == 0.0);
+  BOOST_TEST(effort_of("<position joint='j' kp='100' ctrlrange='-1 1' forcerange='-5 5' gear='2'/>", "j", arm_class) == 10.0);
+  BOOST_TEST(effort_of("<velocity joint='j' kv='3' ctrlrange='-1 1' forcerange='-1 2'/>", "j", arm_class) == 2.0);
+  // <general>: gain · ctrl with a fixed gain and neither bias nor dynamics.
+  BOOST_TEST(effort_of("<general joint='j' ctrlrange='-1 1' gainprm='-4 2'/>", "j", arm_class) == 4.0);
+  BOOST_TEST(effort_of("<general joint='j' ctrlrange='-1 1' gainprm='4' biastype='affine'/>", "j", arm_class) == 0.0);
+  BOOST_TEST(effort_of("<general joint='j' ctrlrange='-1 1' dyntype='filter'/>", "j", arm_class) == 0.0);
+  BOOST_TEST(effort_of("<general joint='j' ctrlrange='-1 1' gaintype='affine'/>", "j", arm_class) == 0.0);
+  BOOST_TEST(effort_of("<cylinder joint='j' ctrlrange='0 1' forcerange='-6 6'/>", "j", arm_class) == 6.0);
+}
+
+BOOST_AUTO_TEST_CASE(default_classes_give_ranges_and_gear) {
+  const std::string defaults = R"(<default>
+      <motor ctrlrange='-2 2' gear='3'/>
+      <default class='big'><motor gear='10'/><default class='bigger'><general gainprm='2'/></default></default>
+      <default class='servo'><position kp='50'/></default>
+      <default class='late'/>
+      <general forcerange='-1 1' forcelimited='false'/>
+      <default class='both'><position kp='9' forcerange='-2 2' forcelimited='true'/><motor ctrlrange='-5 5'/></default>
+      <default class='arm'><motor ctrlrange='-7 7'/></default>
+    </default>)";
+  BOOST_TEST(effort_of("<motor joint='j'/>", "j", defaults) == 6.0);  // main class, not the body's childclass
+  BOOST_TEST(effort_of("<motor joint='j' class='big'/>", "j", defaults) == 20.0);
+  BOOST_TEST(effort_of("<general joint='j' class='bigger'/>", "j", defaults) == 40.0);  // gain 2 × ctrl 2 × gear 10
+  BOOST_TEST(effort_of("<motor joint='j' class='big' gear='1'/>", "j", defaults) == 2.0);
+  BOOST_TEST(effort_of("<motor joint='j' class='arm'/>", "j", defaults) == 21.0);
+  // A <motor> element makes a servo class's actuator a motor again (MuJoCo's one actuator per class).
+  BOOST_TEST(effort_of("<general joint='j' class='servo'/>", "j", defaults) == 0.0);
+  BOOST_TEST(effort_of("<motor joint='j' class='servo'/>", "j", defaults) == 6.0);
+  BOOST_TEST(effort_of("<general joint='j' class='both'/>", "j", defaults) == 6.0);  // min(5, 2) × gear 3
+  // A nested class inherits what its parent writes after it.
+  BOOST_TEST(effort_of("<motor joint='j' class='late' forcelimited='true'/>", "j", defaults) == 3.0);
+  BOOST_CHECK_THROW(effort_of("<motor joint='j' class='nope'/>", "j", defaults), lego::ParseError);
+}
+
+BOOST_AUTO_TEST_CASE(limited_flags_and_autolimits) {
+  const std::string off = "<compiler autolimits='false'/>" + arm_class;
+  BOOST_TEST(effort_of("<motor joint='j' ctrlrange='-2 2'/>", "j", off) == 0.0);  // a range alone binds nothing
+  BOOST_TEST(effort_of("<motor joint='j' ctrlrange='-2 2' ctrllimited='true'/>", "j", off) == 2.0);
+  BOOST_TEST(effort_of("<motor joint='j' forcerange='-3 3' forcelimited='auto'/>", "j", off) == 0.0);
+  BOOST_TEST(effort_of("<motor joint='j' ctrlrange='-2 2' ctrllimited='false'/>", "j", arm_class) == 0.0);
+  BOOST_TEST(effort_of("<motor joint='j' ctrlrange='2 -2' ctrllimited='false'/>", "j", arm_class) == 0.0);  // unused
+  BOOST_TEST(effort_of("<motor joint='j' ctrlrange='0 0'/>", "j", arm_class) == 0.0);  // MuJoCo's "no range"
+  BOOST_TEST(effort_of("<motor joint='j' ctrlrange='-2 2' ctrllimited='auto'/>", "j", arm_class) == 2.0);
+}
+
+BOOST_AUTO_TEST_CASE(actuators_not_on_a_hinge_or_slide_are_not_read) {
+  BOOST_TEST(effort_of("<motor joint='b' ctrlrange='-2 2'/>", "b", arm_class) == 0.0);
+  BOOST_TEST(effort_of("<motor joint='root' ctrlrange='-2 2'/><motor tendon='t' ctrlrange='-2 2'/>"
+                       "<motor site='x' ctrlrange='-2 2'/>",
+                       "j", arm_class) == 0.0);
+  BOOST_TEST(effort_of("<motor jointinparent='j' ctrlrange='-2 2'/>", "j", arm_class) == 2.0);
+  // Declared joints carry the same effort; the ball's second hinge is no joint of the file.
+  const Robot r = parse_mjcf("<mujoco><worldbody><body><joint name='h'/><body><joint name='b' type='ball'/></body></body>"
+                             "</worldbody><actuator><motor joint='h' ctrlrange='-4 4'/></actuator></mujoco>",
+                             "declared.xml");
+  BOOST_TEST(r.declared_joints()[0].effort == 4.0);
+  BOOST_CHECK_THROW(parse_mjcf("<mujoco><worldbody><body><joint name='b' type='ball'/></body></worldbody>"
+                               "<actuator><motor joint='b_1'/></actuator></mujoco>", "x.xml"),
+                    lego::ParseError);
+}
+
+BOOST_AUTO_TEST_CASE(actuators_in_included_files) {
+  write("sub/actuators.xml", "<mujoco><actuator><motor joint='inc' ctrlrange='-3 3' gear='2'/></actuator></mujoco>");
+  write("sub/body.xml", "<mujoco><joint name='inc' axis='0 1 0'/><body name='leaf' pos='0 0 1'/></mujoco>");
+  const std::string main = write("with_actuators.xml", "<mujoco><worldbody><body name='b'><include file='sub/body.xml'/>"
+                                                      "</body></worldbody><include file='sub/actuators.xml'/></mujoco>");
+  BOOST_TEST(lego::io::load_mjcf(main).sources[0].effort == 6.0);
+}
+
+BOOST_AUTO_TEST_CASE(bad_actuators_name_the_line) {
+  const auto where = [](const std::string& actuator, const std::string& what) {
+    const auto e = error_of("<mujoco><worldbody><body><joint name='j'/></body></worldbody><actuator>\n" + actuator +
+                            "</actuator></mujoco>");
+    BOOST_TEST(e.file() == "bad.xml");
+    BOOST_TEST(e.line() == 2u, actuator);
+    BOOST_TEST(e.message().find(what) != std::string::npos, e.message());
+  };
+  where("<motor joint='knee' ctrlrange='-1 1'/>", "no joint called 'knee'");
+  where("<motor joint='j' ctrlrange='1 -1'/>", "expected ctrlrange lower < upper");
+  where("<motor joint='j' ctrllimited='true'/>", "expected ctrlrange lower < upper");
+  where("<motor joint='j' forcerange='2 2'/>", "expected forcerange lower < upper");
+  where("<motor joint='j' ctrllimited='maybe'/>", "expected 'true', 'false' or 'auto'");
+  where("<general joint='j' gaintype='linear'/>", "expected 'fixed', 'affine', 'muscle' or 'user'");
+  where("<motor joint='j' gear=''/>", "expected 1 to 6 numbers");
+  where("<motor joint='j' ctrlrange='-1 nan'/>", "'ctrlrange' of <motor>");
+  where("<position joint='j' kp='x'/>", "'kp' of <position>");
+  where("<motor joint='j' ctrlrange='-1e300 1e300' gear='1e300'/>", "not finite");
+}
+
+}  // namespace effort_cases

@@ -6,7 +6,9 @@
 //  1. the stored MuJoCo 2.2.2 tables (reference/mujoco/<id>.csv, xaxis/xanchor at qpos0);
 //  2. (with MuJoCo) live: mj_loadXML on a MuJoCo-2.2.2-compatible copy (tests/mujoco_copy.hpp),
 //     mj_kinematics at qpos0 and at 5 random configurations within limits, every joint's xaxis /
-//     xanchor and every named body's xpos / xmat against lego's fk, to 1e-9.
+//     xanchor and every named body's xpos / xmat against lego's fk, to 1e-9; every hinge's and slide's
+//     effort limit (JointSource::effort) against the bound of MuJoCo's compiled actuators on it (MJCF)
+//     or against the file's <limit effort> read here (URDF: MuJoCo's importer makes no actuators).
 // Joint matching: MuJoCo's joints in order against lego's, names equal. A MuJoCo free joint is
 // lego's floating base (Robot::base_body, fixed at its file pose: the free joint stays at qpos0);
 // a MuJoCo ball joint is lego's three hinges <name>, <name>_1, <name>_2 (same anchor; xaxis = the
@@ -163,10 +165,75 @@ BOOST_AUTO_TEST_CASE(reference_tables_at_qpos0) {
 }
 
 #ifdef LEGO_HAVE_MUJOCO
+// Per MuJoCo joint, the largest |force| its compiled actuators can apply (0: none bounded): for each
+// actuator on a hinge or slide, |gear[0]| × its force, which is clamped to forcerange when
+// force-limited and, when it is gain · ctrl (fixed gain, no bias, no dynamics), spans gain × ctrlrange
+// when ctrl-limited; the bounds of a joint's actuators add.
+std::vector<double> mujoco_efforts(const mjModel* m) {
+  std::vector<double> out(std::size_t(m->njnt), 0.0);
+  for (int a = 0; a < m->nu; ++a) {
+    const int j = m->actuator_trnid[2 * a];
+    if ((m->actuator_trntype[a] != mjTRN_JOINT && m->actuator_trntype[a] != mjTRN_JOINTINPARENT) ||
+        (m->jnt_type[j] != mjJNT_HINGE && m->jnt_type[j] != mjJNT_SLIDE))
+      continue;
+    const bool by_ctrl = m->actuator_ctrllimited[a] && m->actuator_gaintype[a] == mjGAIN_FIXED &&
+                         m->actuator_biastype[a] == mjBIAS_NONE && m->actuator_dyntype[a] == mjDYN_NONE;
+    const bool by_force = m->actuator_forcelimited[a];
+    if (!by_ctrl && !by_force) continue;
+    const double g = m->actuator_gainprm[mjNGAIN * a], *c = m->actuator_ctrlrange + 2 * a;
+    const double *f = m->actuator_forcerange + 2 * a;
+    double lo = by_ctrl ? std::min(g * c[0], g * c[1]) : f[0], hi = by_ctrl ? std::max(g * c[0], g * c[1]) : f[1];
+    if (by_force) lo = std::min(std::max(lo, f[0]), f[1]), hi = std::min(std::max(hi, f[0]), f[1]);
+    out[std::size_t(j)] += std::abs(m->actuator_gear[6 * a]) * std::max(std::abs(lo), std::abs(hi));
+  }
+  return out;
+}
+
+// The <limit effort> of every revolute, continuous and prismatic joint of a URDF document, by name (0 when
+// not written), read with the XML layer alone.
+std::map<std::string, double> urdf_efforts(const lego::io::xml::Document& doc) {
+  std::map<std::string, double> out;
+  for (const lego::io::xml::Element& j : lego::io::xml::children(doc.root())) {
+    const std::string_view type = j.value_or("type", "");
+    if (j.name() != "joint" || (type != "revolute" && type != "continuous" && type != "prismatic")) continue;
+    const lego::io::xml::Element* limit = j.child("limit");
+    out[std::string(j.value_or("name", ""))] = limit ? limit->number_or("effort", 0) : 0;
+  }
+  return out;
+}
+
+// Every model joint's JointSource::effort against MuJoCo's actuators (MJCF; `lego_of`: the model joint of
+// each MuJoCo joint) or the file's <limit>s (URDF); returns how many joints state one.
+int compare_efforts(const Entry& e, const Robot& r, const mjModel* m, const std::vector<int>& lego_of) {
+  std::vector<double> expected(std::size_t(r.model.num_joints()), 0.0);
+  const lego::io::xml::Document doc = lego::io::xml::load(e.file);
+  if (doc.root().name() == "robot") {
+    const std::map<std::string, double> file = urdf_efforts(doc);
+    for (const auto& [name, effort] : file) {
+      const int j = r.model.find_joint(name);
+      BOOST_TEST_REQUIRE(j >= 0, "no lego joint " << name);
+      expected[std::size_t(j)] = effort;
+    }
+  } else {
+    const std::vector<double> bound = mujoco_efforts(m);
+    for (int i = 0; i < m->njnt; ++i)
+      if (lego_of[std::size_t(i)] >= 0) expected[std::size_t(lego_of[std::size_t(i)])] = bound[std::size_t(i)];
+  }
+  int stated = 0;
+  for (int j = 0; j < r.model.num_joints(); ++j) {
+    const double lego = r.sources[std::size_t(j)].effort, want = expected[std::size_t(j)];
+    if (!(std::abs(lego - want) <= 1e-12 * std::abs(want)))
+      BOOST_ERROR("joint " << r.model.joint(j).name << ": effort " << lego << ", expected " << want);
+    stated += lego > 0;
+  }
+  return stated;
+}
+
 // Every robot of `list` against MuJoCo, live; the ids in `unreadable` must be rejected by both.
 void compare_live(const std::vector<Entry>& list, const std::vector<std::string>& unreadable = {}) {
   const std::string tmp = std::string(LEGO_BINARY_DIR) + "/mujoco_copies";
   double overall = 0;
+  int stated = 0, hinges_and_slides = 0;
   for (std::size_t index = 0; index < list.size(); ++index) {
     const Entry& e = list[index];
     BOOST_TEST_CONTEXT("robot " << e.id) {
@@ -205,6 +272,11 @@ void compare_live(const std::vector<Entry>& list, const std::vector<std::string>
       }
       BOOST_TEST(k == joints.size());
       BOOST_TEST(free_joints == (r.floating_base ? 1 : 0));
+      const int efforts = compare_efforts(e, r, m, lego_of);
+      int moving = 0;
+      for (const lego::io::JointSource& s : r.sources) moving += s.ball_component < 0;
+      stated += efforts;
+      hinges_and_slides += moving;
 
       lego::kinematics::Data data(r.model);
       lego::Rng rng(lego::Rng::derive_seed(20260101, index));
@@ -273,13 +345,16 @@ void compare_live(const std::vector<Entry>& list, const std::vector<std::string>
         BOOST_TEST(bodies > 0);
       }
       BOOST_TEST_MESSAGE(e.id << ": " << m->njnt << " MuJoCo joints, " << r.model.num_joints()
-                              << " lego joints, worst difference over 6 configurations " << worst);
+                              << " lego joints, worst difference over 6 configurations " << worst << "; "
+                              << efforts << " of " << moving << " hinges and slides state an effort");
       overall = std::max(overall, worst);
       mj_deleteData(d);
       mj_deleteModel(m);
     }
   }
   std::cout << "worst axis/anchor/body difference vs MuJoCo over " << list.size() << " robots: " << overall << "\n";
+  std::cout << "joints stating an effort limit over " << list.size() << " robots: " << stated << " of "
+            << hinges_and_slides << " hinges and slides\n";
 }
 
 BOOST_AUTO_TEST_CASE(live_mujoco_at_random_configurations) {

@@ -281,3 +281,30 @@ BOOST_AUTO_TEST_CASE(bad_inertials_name_the_line) {
 }
 
 }  // namespace inertial_cases
+
+// JointSource::effort: the <limit effort> of each moving joint, as written (N·m or N).
+BOOST_AUTO_TEST_CASE(limit_effort) {
+  const Robot r = parse_urdf("<robot name='e'><link name='a'/><link name='b'/><link name='c'/><link name='d'/><link name='e'/>"
+                             "<link name='f'/>" +
+                             joint("r", "revolute", "a", "b", "<limit lower='-1' upper='1' effort='87.5' velocity='2'/>") +
+                             joint("p", "prismatic", "b", "c", "<limit lower='0' upper='0.3' effort='1200' velocity='1'/>") +
+                             joint("c", "continuous", "c", "d", "<limit effort='12'/>") +
+                             joint("n", "revolute", "d", "e", "<limit lower='-1' upper='1'/>") +
+                             joint("w", "planar", "e", "f", "<limit effort='5'/>") + "</robot>");
+  const auto effort = [&](const char* name) { return r.sources[std::size_t(r.model.find_joint(name))].effort; };
+  BOOST_TEST(effort("r") == 87.5);
+  BOOST_TEST(effort("p") == 1200.0);
+  BOOST_TEST(effort("c") == 12.0);  // a continuous joint has no range, but its effort counts
+  BOOST_TEST(effort("n") == 0.0);   // none stated
+  BOOST_TEST(effort("w_TX") == 0.0);  // a planar joint's one effort cannot be split into forces and a torque
+  BOOST_TEST(effort("w_RZ") == 0.0);
+  BOOST_TEST(r.declared_joints()[0].effort == 87.5);
+  const auto e = error_of("<robot name='x'><link name='a'/><link name='b'/>\n" +
+                          joint("r", "revolute", "a", "b", "<limit lower='-1' upper='1' effort='-3' velocity='1'/>") + "</robot>");
+  BOOST_TEST(e.file() == "bad.urdf");
+  BOOST_TEST(e.line() == 2u);
+  BOOST_TEST(e.message().find("<limit effort>: expected an effort >= 0") != std::string::npos, e.message());
+  const auto n = error_of("<robot name='x'><link name='a'/><link name='b'/>" +
+                          joint("r", "revolute", "a", "b", "<limit lower='-1' upper='1' effort='lots' velocity='1'/>") + "</robot>");
+  BOOST_TEST(n.message().find("'effort' of <limit>") != std::string::npos, n.message());
+}

@@ -12,11 +12,14 @@
 // A body whose geom mass would come from a mesh (meshes are not read) is massless, with a line in
 // Robot::warnings. lego accepts what MuJoCo refuses but the dynamics can use: a fullinertia without
 // positive eigenvalues, principal moments that break A + B >= C, a moving body without mass.
-// Sites, actuators, sensors, assets... are parsed as XML and otherwise ignored.
-// See docs/formats.md for what is and is not supported.
+// Actuators (<actuator>, their default classes) give each hinge and slide the largest force the file
+// lets them apply (JointSource::effort). Sites, sensors, assets... are parsed as XML and otherwise
+// ignored. See docs/formats.md for what is and is not supported.
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <initializer_list>
+#include <limits>
 #include <map>
 #include <memory>
 #include <string>
@@ -58,12 +61,26 @@ using xml::Element;
 // The attributes a default class gives one element kind (after inheritance): where each was written.
 using ClassAttributes = std::vector<std::pair<const Element*, const Attribute*>>;
 
-// One default class: the attributes it gives <joint> and <geom> (after inheritance), by name. A geom
-// `size` is merged value by value as MuJoCo does (a class writing one number keeps the others).
+// What bounds the force of an actuator. MuJoCo 2.2.2 keeps one actuator per default class, which every
+// actuator element of the class (<general>, <motor>, <position>, ...) edits in turn, each shortcut
+// setting its gain, bias and dynamics types; an actuator starts from its class's and is edited alike.
+struct Actuator {
+  enum class Limited { no, yes, automatic };
+  Limited ctrllimited = Limited::automatic, forcelimited = Limited::automatic;
+  double ctrlrange[2] = {0, 0}, forcerange[2] = {0, 0};
+  double gear = 1;  // gear[0], all that a hinge or slide uses
+  double gain = 1;  // gainprm[0]
+  bool fixed_gain = true, no_bias = true, no_dynamics = true;  // gaintype fixed, biastype none, dyntype none
+};
+
+// One default class: the attributes it gives <joint> and <geom> (after inheritance), by name, and its
+// actuator. A geom `size` is merged value by value as MuJoCo does (a class writing one number keeps
+// the others).
 struct DefaultClass {
   std::string name;
   ClassAttributes joint, geom;
   double geom_size[3] = {0, 0, 0};
+  Actuator actuator;
 };
 
 // Reads numbers in double (as MuJoCo does) and builds the Robot in Scalar.
@@ -95,6 +112,9 @@ class Reader {
       if (e.name() == "worldbody") children(e, -1, Pose::Identity(), 0, 0);
     });
     if (builder_.robot().bodies.empty()) root.fail("expected at least one <body> in <worldbody>");
+    for_each_child(root, [&](const Element& e) {
+      if (e.name() == "actuator") actuators(e);
+    });
     // settotalmass rescales every body (MuJoCo's mj_setTotalmass, after the bounds).
     Scalar total = 0;
     for (const Inertia& I : body_inertia_) total += I.mass;
@@ -221,9 +241,11 @@ class Reader {
       if (find_class(cls->value) >= 0) e.fail(*cls, "repeated default class '" + std::string(cls->value) + "'");
       index = add_class(std::string(cls->value), parent);
     }
+    // As MuJoCo: a nested class inherits everything its parent writes, before or after it.
     for_each_child(e, [&](const Element& c) {
-      if (c.name() == "default") {
-        default_class(c, index);
+      if (c.name() == "default") return;
+      if (is_actuator(c.name())) {
+        actuator_settings(c, classes_[index].actuator);
       } else if (c.name() == "joint") {
         for (const Attribute* a = c.attributes_begin(); a != c.attributes_end(); ++a)
           if (is_kinematic_joint_attribute(a->name)) set_class_attribute(classes_[index].joint, c, *a);  // six at most
@@ -243,6 +265,9 @@ class Reader {
         }
       }
     });
+    for_each_child(e, [&](const Element& c) {
+      if (c.name() == "default") default_class(c, index);
+    });
   }
   static void set_class_attribute(ClassAttributes& attrs, const Element& owner, const Attribute& a) {
     for (auto& kv : attrs)
@@ -261,12 +286,17 @@ class Reader {
   }
   // A geom's `size` (one to three numbers) written over `size`, value by value.
   static void sizes(const Element& e, const Attribute& a, double size[3]) {
+    double v[3];
+    const std::size_t n = leading_numbers(e, a, 3, v);
+    for (std::size_t i = 0; i < n; ++i) size[i] = v[i];
+  }
+  // The one to `most` numbers of attribute a (MuJoCo reads what is written and keeps the rest); how many.
+  static std::size_t leading_numbers(const Element& e, const Attribute& a, std::size_t most, double* out) {
     std::size_t pos = 0, n = 0;
     while (!next_token(a.value, pos).empty()) ++n;
-    if (n < 1 || n > 3) e.fail(a, "expected one to three numbers");
-    double v[3];
-    e.numbers(a, v, n);
-    for (std::size_t i = 0; i < n; ++i) size[i] = v[i];
+    if (n < 1 || n > most) e.fail(a, "expected 1 to " + std::to_string(most) + " numbers");
+    e.numbers(a, out, n);
+    return n;
   }
   int find_class(std::string_view name) const {
     const auto it = class_index_.find(std::string(name));
@@ -705,6 +735,145 @@ class Reader {
     }
   }
 
+  // ---- actuators ----
+  // The actuator elements of MuJoCo 2.2.2 that may drive a joint (<adhesion> acts on a body).
+  static bool is_actuator(std::string_view n) {
+    return n == "general" || n == "motor" || n == "position" || n == "velocity" || n == "intvelocity" ||
+           n == "damper" || n == "cylinder" || n == "muscle";
+  }
+  static Actuator::Limited limited_flag(const Element& e, const Attribute& a) {
+    if (a.value == "true") return Actuator::Limited::yes;
+    if (a.value == "false") return Actuator::Limited::no;
+    if (a.value == "auto") return Actuator::Limited::automatic;
+    e.fail(a, "expected 'true', 'false' or 'auto'");
+  }
+  // Whether e's attribute `name`, which must be one of `kinds`, is the first of them; `current` when absent.
+  static bool first_kind(const Element& e, const char* name, std::initializer_list<std::string_view> kinds, bool current) {
+    const Attribute* a = e.attribute(name);
+    if (!a) return current;
+    std::string list;
+    for (const std::string_view k : kinds) {
+      if (a->value == k) return k == *kinds.begin();
+      list += (list.empty() ? "'" : k == *(kinds.end() - 1) ? " or '" : ", '") + std::string(k) + "'";
+    }
+    e.fail(*a, "expected " + list);
+  }
+  // Edits `a` by actuator element e (in a <default> or an <actuator>) as MuJoCo 2.2.2's reader does:
+  // the common attributes, then what the element's kind implies.
+  static void actuator_settings(const Element& e, Actuator& a) {
+    if (const Attribute* x = e.attribute("ctrllimited")) a.ctrllimited = limited_flag(e, *x);
+    if (const Attribute* x = e.attribute("forcelimited")) a.forcelimited = limited_flag(e, *x);
+    if (const Attribute* x = e.attribute("ctrlrange")) e.numbers(*x, a.ctrlrange, 2);
+    if (const Attribute* x = e.attribute("forcerange")) e.numbers(*x, a.forcerange, 2);
+    double v[10];
+    if (const Attribute* x = e.attribute("gear")) {
+      leading_numbers(e, *x, 6, v);
+      a.gear = v[0];
+    }
+    const auto gain = [&](const char* name) {
+      if (const Attribute* x = e.attribute(name)) a.gain = e.number(*x);
+    };
+    const auto kind = [&](bool fixed_gain, bool no_bias, bool no_dynamics) {
+      a.fixed_gain = fixed_gain;
+      a.no_bias = no_bias;
+      a.no_dynamics = no_dynamics;
+    };
+    const std::string_view type = e.name();
+    if (type == "general") {
+      a.fixed_gain = first_kind(e, "gaintype", {"fixed", "affine", "muscle", "user"}, a.fixed_gain);
+      a.no_bias = first_kind(e, "biastype", {"none", "affine", "muscle", "user"}, a.no_bias);
+      a.no_dynamics = first_kind(e, "dyntype", {"none", "integrator", "filter", "muscle", "user"}, a.no_dynamics);
+      if (const Attribute* x = e.attribute("gainprm")) {
+        leading_numbers(e, *x, 10, v);
+        a.gain = v[0];
+      }
+    } else if (type == "motor") {
+      a.gain = 1;
+      kind(true, true, true);
+    } else if (type == "position" || type == "intvelocity") {
+      gain("kp");
+      kind(true, false, type == "position");
+    } else if (type == "velocity") {
+      gain("kv");
+      kind(true, false, true);
+    } else if (type == "damper") {  // force = −kv · velocity · ctrl: an affine gain
+      a.gain = 0;
+      a.ctrllimited = Actuator::Limited::yes;
+      kind(false, true, true);
+    } else if (type == "cylinder") {
+      gain("area");
+      if (const Attribute* x = e.attribute("diameter")) {
+        const double d = e.number(*x);
+        a.gain = ScalarTraits<double>::pi() / 4 * d * d;
+      }
+      kind(true, false, false);
+    } else {  // muscle: gainprm[0] is its range[0], 0.75 unless a class set the gain
+      if (a.gain == 1) a.gain = 0.75;
+      if (const Attribute* x = e.attribute("range")) {
+        e.numbers(*x, v, 2);
+        a.gain = v[0];
+      }
+      kind(false, false, false);
+    }
+  }
+  // Whether a range is in force: "auto" means limited under autolimits unless it is MuJoCo's "no range"
+  // 0 0 (as for joints; with autolimits="false" a range alone binds nothing).
+  bool in_force(Actuator::Limited limited, const double range[2]) const {
+    return limited == Actuator::Limited::yes ||
+           (limited == Actuator::Limited::automatic && compiler_.autolimits && !(range[0] == 0 && range[1] == 0));
+  }
+  // The largest |force| actuator e (settings a) can apply to its joint: |gear| × the largest |actuator
+  // force|. That force is clamped to forcerange when force-limited; it is gain · ctrl, so bounded by the
+  // ctrlrange, only with a fixed gain and neither bias nor dynamics (a <motor>; servos, dampers and
+  // filters add terms that depend on the state). −1 when nothing bounds it.
+  double force_bound(const Element& e, const Actuator& a) const {
+    const bool ctrl = in_force(a.ctrllimited, a.ctrlrange), force = in_force(a.forcelimited, a.forcerange);
+    if (ctrl && !(a.ctrlrange[0] < a.ctrlrange[1])) e.fail("expected ctrlrange lower < upper (the control is limited)");
+    if (force && !(a.forcerange[0] < a.forcerange[1])) e.fail("expected forcerange lower < upper (the force is limited)");
+    const bool by_ctrl = ctrl && a.fixed_gain && a.no_bias && a.no_dynamics;
+    if (!by_ctrl && !force) return -1;
+    const double inf = std::numeric_limits<double>::infinity();
+    double lo = -inf, hi = inf;
+    if (by_ctrl) {
+      lo = std::min(a.gain * a.ctrlrange[0], a.gain * a.ctrlrange[1]);
+      hi = std::max(a.gain * a.ctrlrange[0], a.gain * a.ctrlrange[1]);
+    }
+    if (force) {
+      lo = std::clamp(lo, a.forcerange[0], a.forcerange[1]);
+      hi = std::clamp(hi, a.forcerange[0], a.forcerange[1]);
+    }
+    return std::abs(a.gear) * std::max(std::abs(lo), std::abs(hi));
+  }
+  // Each actuator of an <actuator> section on a hinge or slide adds its bound to the joint's effort
+  // (MuJoCo sums the forces of a joint's actuators; an actuator without a bound adds nothing). Those
+  // on ball or free joints, tendons, sites and bodies are not read.
+  void actuators(const Element& section) {
+    if (joint_index_.empty()) {
+      // -1: a joint that exists but is no hinge or slide (a ball, a free joint).
+      const RobotTpl<Scalar>& r = builder_.robot();
+      for (const FreeJointTpl<Scalar>& f : r.free_joints)
+        if (!f.name.empty()) joint_index_.emplace(f.name, -1);
+      for (std::size_t j = 0; j < r.sources.size(); ++j)
+        if (r.sources[j].ball_component <= 0 && !builder_.joints()[j].name.empty())
+          joint_index_.emplace(builder_.joints()[j].name, r.sources[j].ball_component == 0 ? -1 : int(j));
+    }
+    for_each_child(section, [&](const Element& c) {
+      if (!is_actuator(c.name())) return;
+      Actuator a = classes_[std::size_t(class_of(c, "class", 0))].actuator;  // childclass does not reach actuators
+      actuator_settings(c, a);
+      const Attribute* target = c.attribute("joint");
+      if (!target) target = c.attribute("jointinparent");  // the same as joint on a hinge or slide
+      if (!target) return;
+      const auto it = joint_index_.find(std::string(target->value));
+      if (it == joint_index_.end()) c.fail(*target, "no joint called '" + std::string(target->value) + "'");
+      const double bound = force_bound(c, a);
+      if (it->second < 0 || bound < 0) return;
+      Scalar& effort = builder_.robot().sources[std::size_t(it->second)].effort;
+      effort += Scalar(bound);
+      if (!is_finite(effort)) c.fail("the force this actuator can apply is not finite (numbers too large)");
+    });
+  }
+
   std::filesystem::path main_dir_;
   std::vector<std::unique_ptr<xml::Document>> docs_;
   std::map<std::string, const xml::Document*> cache_;
@@ -712,6 +881,7 @@ class Reader {
   Compiler compiler_;
   std::vector<DefaultClass> classes_;
   std::unordered_map<std::string, int> class_index_;
+  std::unordered_map<std::string, int> joint_index_;  // model joint by name, for actuators (-1: ball, free)
   std::vector<char> free_body_;  // per body: carries a free joint
   std::vector<Inertia> body_inertia_;  // per body: its own mass properties (world, reference configuration)
   static constexpr double kNoRange[2] = {0, 0};

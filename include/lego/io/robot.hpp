@@ -58,6 +58,9 @@ struct JointSourceTpl {
   // For a ball joint's first component: the ball's own range (0 and its cone angle) and limit flag.
   Scalar range_lower = 0, range_upper = 0;
   bool range_limited = false;
+  // The largest |force| the file lets an actuator apply (N·m on a hinge, N on a slide); 0 = none stated.
+  // URDF: the <limit effort>; MJCF: the bound of the actuators on the joint (docs/formats.md).
+  Scalar effort = 0;
 };
 
 // A joint as the file declares it, for listings that follow MuJoCo's joint table.
@@ -73,6 +76,7 @@ struct DeclaredJointTpl {
   Vector3<Scalar> anchor = Vector3<Scalar>::Zero();  // world anchor at the reference
   bool limited = false;
   Scalar lower = 0, upper = 0;               // the range the file writes (0 0 when none)
+  Scalar effort = 0;                         // JointSource::effort (0 for ball and free joints)
 };
 
 constexpr const char* declared_type_name(DeclaredJointType t) {
@@ -142,6 +146,7 @@ struct RobotTpl {
         d.limited = ball ? src.range_limited : J.limited;
         d.lower = model_limits ? J.lower : src.range_lower;
         d.upper = model_limits ? J.upper : src.range_upper;
+        d.effort = src.effort;
         out.push_back(std::move(d));
       }
     }

@@ -1,7 +1,7 @@
 #pragma once
 // URDF → Robot: links and joints (revolute, continuous, prismatic, fixed, floating, planar), origins
 // (xyz, fixed-axis rpy: R = Rz(yaw) Ry(pitch) Rx(roll)), axes (default 1 0 0, normalised), limits,
-// mimic records. As MuJoCo 2.2.2 imports them: a floating joint is a free joint (the Model keeps its
+// mimic records, effort limits. As MuJoCo 2.2.2 imports them: a floating joint is a free joint (the Model keeps its
 // link at the file pose, like an MJCF free joint); a planar joint is two prismatic joints NAME_TX,
 // NAME_TY along the x and y of the minimal rotation taking z to the axis, then a revolute NAME_RZ
 // about the axis, all unlimited.
@@ -36,6 +36,7 @@ struct JointRecord {
   Vector3<Scalar> axis = Vector3<Scalar>::UnitX();
   bool limited = false;
   Scalar lower = 0, upper = 0;
+  Scalar effort = 0;  // <limit effort>: N·m (revolute, continuous) or N (prismatic); 0 when absent
   const Element* mimic = nullptr;
 };
 
@@ -64,6 +65,15 @@ SE3Tpl<Scalar> origin(const Element* o) {
     T.R = rotation_from_rpy(r[0], r[1], r[2]);
   }
   return T;
+}
+
+// The effort of a <limit> (0 when absent); a negative one is an error.
+inline double effort(const Element& limit) {
+  const Attribute* a = limit.attribute("effort");
+  if (!a) return 0;
+  const double v = limit.number(*a);
+  if (v < 0) limit.fail(*a, "expected an effort >= 0");
+  return v;
 }
 
 // The minimal rotation taking z to the unit vector a (about z × a); a half turn about x for a = −z.
@@ -169,6 +179,7 @@ RobotTpl<Scalar> read(const xml::Document& doc) {
       if (const Element* limit = e.child("limit")) {
         J.lower = Scalar(limit->number_or("lower", 0));
         J.upper = Scalar(limit->number_or("upper", 0));
+        J.effort = Scalar(effort(*limit));
       }
     } else if (J.type == "revolute" || J.type == "prismatic") {
       const Element* limit = e.child("limit");
@@ -176,6 +187,7 @@ RobotTpl<Scalar> read(const xml::Document& doc) {
       J.lower = Scalar(limit->number_or("lower", 0));
       J.upper = Scalar(limit->number_or("upper", 0));
       if (J.lower > J.upper) limit->fail("joint '" + J.name + "': expected lower <= upper");
+      J.effort = Scalar(effort(*limit));
       // lower = upper = 0 means "no limits" to exporters (SolidWorks) and to MuJoCo's importer.
       J.limited = !(J.lower == 0 && J.upper == 0);
     }
@@ -253,7 +265,8 @@ RobotTpl<Scalar> read(const xml::Document& doc) {
         K.upper = J.upper;
       }
       model_joint[it.joint] =
-          builder.add_joint(b, std::move(K), {-1, doc.file(), J.element->location().line, -1, J.lower, J.upper, J.limited});
+          builder.add_joint(b, std::move(K),
+                            {-1, doc.file(), J.element->location().line, -1, J.lower, J.upper, J.limited, J.effort});
     }
     // Push in reverse so children are visited in file order.
     const auto& kids = child_joints[it.link];

@@ -25,6 +25,7 @@ option(LEGO_BUILD_BENCHMARKS "Build lego's benchmarks (Google Benchmark)" ${PROJ
 option(LEGO_BUILD_EXAMPLES "Build lego's examples" ${PROJECT_IS_TOP_LEVEL})
 option(LEGO_INSTALL "Generate lego's install rules" ${PROJECT_IS_TOP_LEVEL})
 option(LEGO_BUILD_FUZZERS "Build libFuzzer targets (clang only)" OFF)
+option(LEGO_BUILD_PYTHON "Build the Python module lego (pybind11, numpy)" ${PROJECT_IS_TOP_LEVEL})
 # The tests that compare lego with another program (PyTorch, SciPy) on the same inputs or run its output
 # in one (Chromium): the code they run is the code test_nn, test_metrics and test_report run, so the
 # sanitizer pass leaves them out.
@@ -76,6 +77,17 @@ if(PROJECT_IS_TOP_LEVEL)
   lego_find_python(LEGO_TORCH_PYTHON torch)
 endif()
 
+# The pipeline's costliest templates (training, retargeting, the objective, experiments, design
+# studies; pipeline/protocol.hpp), compiled once for this build's own tests, examples and Python
+# module (LEGO_COMPILED_INSTANCES) rather than in each of their translation units. The library stays
+# header-only for everyone else; the benchmarks (-march=native) instantiate their own.
+if(LEGO_BUILD_TESTS OR LEGO_BUILD_EXAMPLES OR LEGO_BUILD_PYTHON)
+  add_library(lego_instances STATIC cmake/instances.cpp)
+  target_link_libraries(lego_instances PUBLIC lego::lego)
+  target_compile_definitions(lego_instances INTERFACE LEGO_COMPILED_INSTANCES)
+  set_target_properties(lego_instances PROPERTIES POSITION_INDEPENDENT_CODE ON)
+endif()
+
 if(LEGO_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
@@ -88,6 +100,15 @@ if(LEGO_BUILD_EXAMPLES)
 endif()
 if(LEGO_BUILD_FUZZERS)
   add_subdirectory(tests/fuzz)
+endif()
+# The Python module (python/, docs/python.md): pybind11's headers only (PYBIND11_NOPYTHON), python/
+# asks the python3 that has numpy for its headers and module suffix.
+if(LEGO_BUILD_PYTHON)
+  set(PYBIND11_NOPYTHON ON)
+  find_package(pybind11 CONFIG QUIET)
+  if(pybind11_FOUND)
+    add_subdirectory(python)
+  endif()
 endif()
 
 if(LEGO_INSTALL)

@@ -8,10 +8,15 @@ option(LEGO_BENCHMARK_NATIVE "Compile the benchmarks with -march=native" ON)
 include(CheckCXXCompilerFlag)
 check_cxx_compiler_flag(-march=native LEGO_HAVE_MARCH_NATIVE)
 
+# Benchmarks are built on request (`--target benchmarks`, or one `--target bench_NAME`), not by the
+# default build: a build for the tests and the main job does not pay for them (a fifth of its time).
+add_custom_target(benchmarks)
+
 # lego_add_benchmark(NAME [LIBS target...] [DEFINES def...]): benchmarks/NAME.cpp with Google Benchmark.
 function(lego_add_benchmark name)
   cmake_parse_arguments(B "" "" "LIBS;DEFINES" ${ARGN})
-  add_executable(${name} ${name}.cpp)
+  add_executable(${name} EXCLUDE_FROM_ALL ${name}.cpp)
+  add_dependencies(benchmarks ${name})
   target_link_libraries(${name} PRIVATE lego::lego benchmark::benchmark ${B_LIBS})
   target_compile_definitions(${name} PRIVATE LEGO_SHARED_DATA_DIR="${LEGO_SHARED_DATA_DIR}"
     LEGO_SOURCE_DIR="${PROJECT_SOURCE_DIR}" ${B_DEFINES})

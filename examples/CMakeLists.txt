@@ -1,7 +1,7 @@
 # lego_add_example(NAME): examples/NAME.cpp → <build>/examples/NAME.
 function(lego_add_example name)
   add_executable(${name} ${name}.cpp)
-  target_link_libraries(${name} PRIVATE lego::lego)
+  target_link_libraries(${name} PRIVATE lego::lego lego_instances)
   target_compile_options(${name} PRIVATE -Wall -Wextra)
   target_compile_definitions(${name} PRIVATE LEGO_SHARED_DATA_DIR="${LEGO_SHARED_DATA_DIR}"
     LEGO_SOURCE_DIR="${PROJECT_SOURCE_DIR}" LEGO_VERSION="${PROJECT_VERSION}")

@@ -35,6 +35,7 @@
 
 #include "lego/core/error.hpp"
 #include "lego/core/number.hpp"
+#include "lego/io/write_file.hpp"
 
 #ifndef LEGO_VERSION
 #define LEGO_VERSION "unknown"
@@ -314,26 +315,9 @@ class Parser {
   std::deque<Option> options_;
 };
 
-// Creates the output directory `dir` with its parents; throws lego::Error when a file has that name
-// (a directory never silently replaces a file) or it cannot be created.
-inline void make_output_directory(const std::filesystem::path& dir) {
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec || !std::filesystem::is_directory(dir))
-    throw lego::Error(dir.string() + ": cannot create the directory: " + (ec ? ec.message() : "a file of that name exists"));
-}
-
-// Writes `text` to `path`, creating its parent directories. Throws lego::Error naming the path and
-// the reason: a parent that is a file, a path that is a directory, or the system's errno message.
-inline void write_file(const std::filesystem::path& path, const std::string& text) {
-  if (path.has_parent_path()) make_output_directory(path.parent_path());
-  if (std::filesystem::is_directory(path)) throw lego::Error(path.string() + ": cannot write: it is a directory");
-  std::FILE* f = std::fopen(path.string().c_str(), "wb");
-  if (!f) throw lego::Error(path.string() + ": cannot write: " + std::strerror(errno));
-  const bool wrote = std::fwrite(text.data(), 1, text.size(), f) == text.size();
-  const int write_errno = errno;
-  if (std::fclose(f) != 0 || !wrote)
-    throw lego::Error(path.string() + ": cannot write: " + std::strerror(wrote ? errno : write_errno));
-}
+// The output directory and the file writer of the library (io/write_file.hpp): they create the
+// parent directories and say why a write failed.
+using lego::io::make_output_directory;
+using lego::io::write_file;
 
 }  // namespace lego_examples::cli

@@ -6,6 +6,8 @@
 //   data/robots_dh.csv      id, then the 105 DH values (θ d a α τ per slot, the right TCP last)
 //   data/joint_ranges.csv   per half-layout slot, the median range about the A-pose of the curated
 //                           robots' limited joints (design/joint_ranges.hpp; not with --gallery)
+//   data/torque_budgets.csv per half-layout slot, the median effort limit per base-to-neck⁴ of the
+//                           robots that state one (design/torque_budgets.hpp; not with --gallery)
 //   docs/robots/<id>.svg    front and side views of the curated upper body at the A-pose and of its decoded design
 //   docs/robots.md          the gallery: thumbnails, joints per group, N_tot, scale, arm asymmetry
 // Defaults: the shared robots folder, the repo's data/curation, the repo root. A robot without a
@@ -82,7 +84,7 @@ int main(int argc, char** argv) {
   bool quiet = false;
   lego_examples::cli::Parser p("curate_dataset",
                                "Curates every robot of ROBOTS.tsv and writes the dataset (data/robots_screw.csv,\n"
-                               "data/robots_dh.csv, data/joint_ranges.csv) and the gallery (docs/robots.md,\n"
+                               "data/robots_dh.csv, data/joint_ranges.csv, data/torque_budgets.csv) and the gallery (docs/robots.md,\n"
                                "docs/robots/<id>.svg) under --out.");
   p.value("--robots", robots_dir, "DIR", "the robot folders (ROBOTS.tsv next to or inside DIR)").defaults("the shared data's robots/");
   p.value("--curation", curation_dir, "DIR", "the curation files <id>.xml (a robot without one is curated automatically)")
@@ -177,6 +179,7 @@ int main(int argc, char** argv) {
       write_file(out / "data" / "robots_screw.csv", io::csv_table_text(screw, "%.17g"));
       write_file(out / "data" / "robots_dh.csv", io::csv_table_text(dh, "%.17g"));
       write_file(out / "data" / "joint_ranges.csv", joint_ranges_csv(joint_ranges(curated)));
+      write_file(out / "data" / "torque_budgets.csv", torque_budgets_csv(torque_budgets(curated)));
       write_file(out / "docs" / "robots.md", report::robot_gallery_md(rows));
     }
     int failed = 0, automatic = 0, refused = 0;

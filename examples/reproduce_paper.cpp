@@ -71,7 +71,7 @@ Options parse(int argc, char** argv) {
   p.flag("--embedded", o.embedded, "use the embedded motions even when the shared BVH files exist");
   p.flag("--feasibility", o.feasibility, "link volumes, collision-aware IK, dataset joint ranges, λ_c·C in J (docs/feasibility.md)");
   p.value("--collision-weight", o.collision_weight, "L", "λ_c of --feasibility: mm per percent of frames in collision", 0, 1e6);
-  p.value("--torque-weight", o.torque_weight, "L", "λ_τ: mm per N·m of peak joint torque at 124 mm base-to-neck (docs/dynamics.md)", 0, 1e6);
+  p.value("--torque-weight", o.torque_weight, "L", "λ_τ: mm per unit of peak torque / budget (data/torque_budgets.csv; docs/dynamics.md)", 0, 1e6);
   p.value("--shared", o.shared, "DIR", "the shared data folder (motions/*.bvh)").defaults("../shared/data of the source tree");
   p.value("--source", o.source, "DIR", "the source tree (data/ is read from it)").defaults("this build's source tree");
   p.value("--export-motions", o.export_motions, "DIR", "only write DIR/<id>_joi.csv from the BVH files and exit");
@@ -170,6 +170,7 @@ int run(const Options& o) {
   eo.voo.acceptance = o.acceptance;
   eo.search = o.search;
   eo.master_seed = o.master_seed;
+  eo.objective.torque_budgets = design::load_torque_budgets(o.source + "/data/torque_budgets.csv");  // T as a ratio, when torques are on
   if (o.torque_weight > 0) eo.objective.torques = true, eo.objective.lambda_torque = o.torque_weight;
   if (o.feasibility) enable_feasibility(eo.objective, design::load_joint_ranges(o.source + "/data/joint_ranges.csv"), o.collision_weight);
   eo.progress = [&](double fraction, const std::string& line) { progress.update(fraction, line); };

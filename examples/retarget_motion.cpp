@@ -13,6 +13,8 @@
 //  --dataset-row ID   the row ID of data/robots_screw.csv (normalised units; --scale to view in metres)
 //  --humanoid         the 20-joint test humanoid of tests/support (no dataset needed)
 //  --avoid-collisions the collision-aware IK (docs/feasibility.md)
+// The design, the motion and the scoring are the library's (pipeline/retarget_design.hpp), shared with
+// the Python module; this file writes them out.
 // The last stdout line is "PA-MPJPE_mm=<v> MPJPE_mm=<v> N_tot=<n> frames=<n> collisions=<frames in
 // collision> min_clearance_mm=<v> peak_torque_Nm=<v>".
 #include <cstdio>
@@ -27,53 +29,10 @@ namespace {
 
 using namespace lego;
 
-struct Design {
-  std::string name;
-  kinematics::Model model;
-  int n_tot = 0;
-  double scale = 1;  // metres per normalised unit applied to the model (1: the model is as decoded)
-};
-
 std::string number(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.6g", v);
   return buf;
-}
-
-std::string folder_name(const std::string& path) {
-  const std::size_t slash = path.find_last_of('/');
-  if (slash == std::string::npos) return ".";
-  const std::string dir = path.substr(0, slash);
-  const std::size_t s2 = dir.find_last_of('/');
-  return s2 == std::string::npos ? dir : dir.substr(s2 + 1);
-}
-
-// The model with every length multiplied by s (axes unchanged).
-kinematics::Model scaled(const kinematics::Model& m, double s) {
-  std::vector<kinematics::Joint> joints = m.joints();
-  std::vector<kinematics::Frame> frames = m.frames();
-  for (auto& j : joints) j.anchor *= s;
-  for (auto& f : frames) f.pose.p *= s;
-  return kinematics::Model(std::move(joints), std::move(frames));
-}
-
-Design from_robot(const std::string& file, std::string curation_file) {
-  if (curation_file.empty()) curation_file = std::string(LEGO_SOURCE_DIR) + "/data/curation/" + folder_name(file) + ".xml";
-  const design::Curation c = design::load_curation(curation_file);
-  const design::CuratedRobot r = design::resolve(c, io::load_robot(file));
-  const design::ScrewFeatures f = design::encode_screw(r);
-  const design::DecodedDesign d = design::decode_screw(design::half_vector(f));
-  return {c.robot, scaled(d.model, f.scale), d.n_tot, f.scale};
-}
-
-Design from_dataset_row(const std::string& id) {
-  const io::CsvTable t = io::load_csv_table(std::string(LEGO_SOURCE_DIR) + "/data/robots_screw.csv");
-  for (std::size_t r = 0; r < t.ids.size(); ++r) {
-    if (t.ids[r] != id) continue;
-    const design::DecodedDesign d = design::decode_screw(t.values.row(Eigen::Index(r)).transpose());
-    return {id, d.model, d.n_tot, 1.0};
-  }
-  throw Error("data/robots_screw.csv: no row '" + id + "'");
 }
 
 using lego_examples::cli::write_file;
@@ -104,34 +63,19 @@ int main(int argc, char** argv) {
   if (int(!robot_file.empty()) + int(!row.empty()) + int(humanoid) != 1) p.fail("give exactly one of --robot, --dataset-row, --humanoid");
 
   try {
-    Design design;
-    if (humanoid) design = {"humanoid (test robot)", testing::humanoid_upper_body(), 20, 1.0};
-    else if (!robot_file.empty()) design = from_robot(robot_file, curation_file);
-    else design = from_dataset_row(row);
-    if (scale_override > 0) {  // the decoded model is in normalised units (shoulder-to-base = 1)
-      design.model = scaled(design.model, scale_override / design.scale);
-      design.scale = scale_override;
-    }
+    const std::string data_dir = std::string(LEGO_SOURCE_DIR) + "/data";
+    pipeline::RetargetDesign design;
+    if (humanoid) design = pipeline::model_design("humanoid (test robot)", testing::humanoid_upper_body());
+    else if (!robot_file.empty())
+      design = pipeline::robot_design(robot_file, curation_file.empty() ? pipeline::default_curation_file(data_dir, robot_file) : curation_file);
+    else design = pipeline::dataset_row_design(io::load_csv_table(data_dir + "/robots_screw.csv"), row, "data/robots_screw.csv");
+    if (scale_override > 0) design = pipeline::rescaled(design, scale_override);
     const kinematics::Model& model = design.model;
 
-    retarget::HumanMotion human;
-    std::string embedded;
-    for (const pipeline::PaperMotion& m : pipeline::paper_motions)
-      if (motion_file == m.name) embedded = std::string(LEGO_SOURCE_DIR) + "/data/motions/" + m.id + "_joi.csv";
-    if (!embedded.empty()) {
-      human = pipeline::load_motion_file(embedded);
-    } else {
-      retarget::HumanOptions ho;
-      ho.fps = fps;
-      human = retarget::load_human_motion(motion_file, ho);
-    }
-    pipeline::ObjectiveWorkspace ws;
-    pipeline::ObjectiveOptions oo;
-    oo.collisions = true;  // checked and reported always; avoided on request
-    oo.retarget.collision.enabled = avoid;
-    const pipeline::ObjectiveValue J = pipeline::objective(model, design.n_tot, human, ws, oo);
-    if (!J.ok()) throw Error("the design could not be scored: " + J.failure);
-    const retarget::RetargetResult& r = ws.results[0];
+    const retarget::HumanMotion human = pipeline::load_retarget_motion(motion_file, fps, data_dir + "/motions");
+    const pipeline::RetargetRun run = pipeline::retarget_design(design, human, avoid);
+    const pipeline::ObjectiveValue& J = run.J;
+    const retarget::RetargetResult& r = run.result;
     const int F = human.num_frames(), n = model.num_joints();
     // MPJPE: meaningful in metres only when the model is (a curated robot, or a row given --scale).
     const double mpjpe = J.motions[0].mpjpe_mm;
@@ -171,8 +115,7 @@ int main(int argc, char** argv) {
     write_file(out_dir + "/joi_robot.csv", rcsv);
     // robot.xml in metres (a dataset row without --scale at the 124 mm base-to-neck of the other
     // exports), its qpos per frame, and the clearance lego found per frame.
-    const bool in_metres = row.empty() || scale_override > 0;
-    const double to_metres = in_metres ? 1.0 : report::base_to_neck_scale(model, 0.124);
+    const double to_metres = run.metres_per_unit;
     write_file(out_dir + "/robot.xml", report::design_mjcf(model, design.name, to_metres));
     const std::vector<int> order = report::design_mjcf_joint_order(model);
     std::string qcsv = "frame";
@@ -187,10 +130,7 @@ int main(int argc, char** argv) {
     }
     write_file(out_dir + "/qpos.csv", qcsv);
     write_file(out_dir + "/collisions.csv", ccsv);
-    const kinematics::Model dynamic = design::design_dynamic_model(model, to_metres);
-    kinematics::Data dynamic_data(dynamic);
-    dynamics::TrajectoryTorques torques;
-    dynamics::trajectory_torques(dynamic, dynamic_data, r.joints, human.frame_time, dynamics::standard_gravity(), torques);
+    const dynamics::TrajectoryTorques& torques = run.torques;
     std::string tcsv = "frame";
     for (int j : order) tcsv += "," + model.joint(j).name;
     tcsv += "\n";
@@ -200,8 +140,8 @@ int main(int argc, char** argv) {
       tcsv += "\n";
     }
     write_file(out_dir + "/tau.csv", tcsv);
-    const double peak_torque = n > 0 ? torques.peak.maxCoeff() : 0.0;
-    const double min_clearance_mm = 1000 * to_metres * r.min_clearance();
+    const double peak_torque = run.peak_torque;
+    const double min_clearance_mm = run.min_clearance_mm();
     const double out_fps = 1 / human.frame_time;
     write_file(out_dir + "/viewer.html",
                report::viewer_html(model, human, r, design.name + " ← " + motion_file.substr(motion_file.find_last_of('/') + 1) +
@@ -216,7 +156,7 @@ int main(int argc, char** argv) {
     m += "fps=" + number(out_fps) + "\ntpose_dropped=" + std::to_string(int(human.tpose_dropped)) + "\n";
     m += "model_scale_m=" + number(design.scale) + "\n";
     // A dataset row without --scale stays in normalised units: its MPJPE is not in mm (PA-MPJPE is).
-    m += std::string("mpjpe_in_mm=") + (row.empty() || scale_override > 0 ? "1" : "0 (normalised design; give --scale)") + "\n";
+    m += std::string("mpjpe_in_mm=") + (design.in_metres ? "1" : "0 (normalised design; give --scale)") + "\n";
     m += "ik_converged=" + std::to_string(ik.count(kinematics::IkStatus::converged)) + "\n";
     m += "ik_max_iterations=" + std::to_string(ik.count(kinematics::IkStatus::max_iterations)) + "\n";
     m += "ik_stalled_at_limits=" + std::to_string(ik.count(kinematics::IkStatus::stalled_at_limits)) + "\n";
@@ -224,7 +164,7 @@ int main(int argc, char** argv) {
     m += "ik_iterations_per_frame=" + number(double(ik.iterations) / F) + "\n";
     m += std::string("avoid_collisions=") + (avoid ? "1" : "0") + "\ncollision_frames=" + std::to_string(r.collision_frames) +
          "\nmin_clearance_mm=" + number(min_clearance_mm) + "\npeak_torque_Nm=" + number(peak_torque) + "\n";
-    if (row.empty() || scale_override > 0)
+    if (design.in_metres)
       m += "ik_mean_max_target_error_mm=" + number(ik.mean_error * 1000) + "\n";
     else
       m += "ik_mean_max_target_error_normalised=" + number(ik.mean_error) + "\n";

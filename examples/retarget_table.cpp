@@ -1,4 +1,4 @@
-// retarget_table [--write FILE.md] [--fps F] [--ik-sweep | --human | --feasibility]
+// retarget_table [--write FILE.md] [--fps F] [--ik-sweep | --human | --feasibility | --torques]
 // Scores every curated robot (data/curation/<id>.xml on the shared data's robots/<id>/) as the design
 // decoded from its 120-D row of data/robots_screw.csv (checked equal to encode(robot)) on the CMU motions of the shared data's motions/ (141_16 wave, 18_15 dance,
 // 79_02 swimming): PA-MPJPE per motion, their sum, N_tot, J = Σ PA-MPJPE + 3.5·N_tot, MPJPE in metres
@@ -11,6 +11,9 @@
 // --feasibility instead prints, per robot and on average, J and Σ PA-MPJPE of the same designs with
 // (a) the paper's ±150° ranges, (b) the dataset's joint ranges (data/joint_ranges.csv), (c) the
 // feasibility projection (design/projection.hpp) and (d) both: the measurements of docs/feasibility.md.
+// --torques instead prints, per robot, the effort limits its file states and what its design needs on
+// each motion at the robot's size: peak torque, and its ratio to the robot's own limits and to the
+// dataset's budgets (data/torque_budgets.csv): the measurements of docs/dynamics.md.
 #include <algorithm>
 #include <array>
 #include <chrono>
@@ -28,7 +31,7 @@
 #include "lego/design/decode.hpp"
 #include "lego/design/joint_ranges.hpp"
 #include "lego/design/projection.hpp"
-#include "lego/design/robot_joint_ranges.hpp"
+#include "lego/design/robot_limits.hpp"
 #include "lego/design/screw_features.hpp"
 #include "lego/core/number.hpp"
 #include "lego/metrics/mpjpe.hpp"
@@ -124,12 +127,54 @@ int feasibility_table(const std::vector<design::CuratedRobot>& robots, const io:
   return current ? 0 : 1;
 }
 
+// --torques: every robot's dataset row, its body of link volumes at the robot's base-to-neck length,
+// scored with torques against its own limits and against the dataset's budgets.
+int torque_table(const std::vector<design::CuratedRobot>& robots, const io::CsvTable& dataset,
+                 const std::vector<retarget::HumanMotion>& motions) {
+  const design::TorqueBudgets budgets = design::load_torque_budgets(std::string(LEGO_SOURCE_DIR) + "/data/torque_budgets.csv");
+  std::printf("| robot | base-to-neck (m) | slots with a limit | limit shoulder / elbow / wrist (N·m) | peak torque wave / dance / swim (N·m) "
+              "| peak / own limit | peak / dataset budget |\n|---|---:|---:|---|---|---|---|\n");
+  for (const design::CuratedRobot& r : robots) {
+    const auto row_at = std::find(dataset.ids.begin(), dataset.ids.end(), r.curation.robot);
+    if (row_at == dataset.ids.end()) throw Error("no row '" + r.curation.robot + "' in data/robots_screw.csv");
+    const design::DecodedDesign d = design::decode_screw(dataset.values.row(row_at - dataset.ids.begin()).transpose());
+    const design::TorqueBudgets own = design::robot_torque_budgets(r);
+    const double size = design::encode_screw(r).scale;
+    pipeline::ObjectiveOptions o;
+    o.torques = true;
+    o.torque_base_to_neck = size;
+    std::array<pipeline::ObjectiveValue, 2> J;
+    for (int k = 0; k < 2; ++k) {
+      o.torque_budgets = k == 0 ? own : budgets;
+      pipeline::ObjectiveWorkspace ws;
+      J[std::size_t(k)] = pipeline::objective(d.model, d.n_tot, motions, ws, o);
+      if (!J[std::size_t(k)].ok()) throw Error(r.curation.robot + ": " + J[std::size_t(k)].failure);
+    }
+    auto limit = [&](design::Group g) {  // the largest stated limit of the group's slots (right arm)
+      double v = 0;
+      for (int h = design::half_offset(g); h < design::half_offset(g) + design::slot_count(g); ++h) v = std::max(v, own.budget(h, size));
+      return v > 0 ? fixed(v) : std::string("—");
+    };
+    int stated = 0;
+    for (int n : own.robots) stated += n;
+    auto per_motion = [&](const pipeline::ObjectiveValue& v, bool ratio) {
+      std::string out;
+      for (const auto& m : v.motions) out += (out.empty() ? "" : " / ") + (ratio ? fixed(m.peak_torque_ratio, 2) : fixed(m.peak_torque, 2));
+      return out;
+    };
+    std::printf("| %s | %.3f | %d | %s / %s / %s | %s | %s | %s |\n", r.curation.robot.c_str(), size, stated, limit(design::Group::shoulder).c_str(),
+                limit(design::Group::elbow).c_str(), limit(design::Group::wrist).c_str(), per_motion(J[0], false).c_str(),
+                stated ? per_motion(J[0], true).c_str() : "—", per_motion(J[1], true).c_str());
+  }
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   std::string write_path;
   double fps = 0;
-  bool sweep = false, human = false, feasibility = false, quiet = false;
+  bool sweep = false, human = false, feasibility = false, torques = false, quiet = false;
   lego_examples::cli::Parser p("retarget_table",
                                "Scores every curated robot, as the design decoded from its row of data/robots_screw.csv,\n"
                                "on the three CMU motions of the shared data and prints the Markdown table of\n"
@@ -140,9 +185,10 @@ int main(int argc, char** argv) {
   p.flag("--human", human, "instead, print the human side of each motion (frames, T-pose, facing, pelvis tilt)");
   p.flag("--feasibility", feasibility,
          "instead, compare J with +-150 deg ranges, the dataset's joint ranges, the feasibility projection and both");
+  p.flag("--torques", torques, "instead, print the joint torques the designs need against the robots' limits and the dataset's budgets");
   p.quiet(quiet);
   p.parse(argc, argv);
-  if (int(sweep) + int(human) + int(feasibility) > 1) p.fail("give at most one of --ik-sweep, --human and --feasibility");
+  if (int(sweep) + int(human) + int(feasibility) + int(torques) > 1) p.fail("give at most one of --ik-sweep, --human, --feasibility and --torques");
   lego_examples::Progress progress("retarget_table", quiet);
 
   try {
@@ -207,6 +253,7 @@ int main(int argc, char** argv) {
 
     const io::CsvTable dataset = io::load_csv_table(std::string(LEGO_SOURCE_DIR) + "/data/robots_screw.csv");
     if (feasibility) return feasibility_table(robots, dataset, motions, progress);
+    if (torques) return torque_table(robots, dataset, motions);
     double worst_row_difference = 0;
 
     std::ostringstream t;

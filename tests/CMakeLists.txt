@@ -6,7 +6,7 @@ find_package(Boost 1.74 REQUIRED COMPONENTS unit_test_framework)
 function(lego_add_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS;ARGS" ${ARGN})
   add_executable(${name} ${name}.cpp ${T_SOURCES})
-  target_link_libraries(${name} PRIVATE lego::lego Boost::unit_test_framework ${T_LIBS})
+  target_link_libraries(${name} PRIVATE lego::lego lego_instances Boost::unit_test_framework ${T_LIBS})
   # -Wno-array-bounds: GCC 12 false positives inside Eigen's SSE loads of float Vector3.
   target_compile_options(${name} PRIVATE -Wall -Wextra -Wpedantic $<$<CXX_COMPILER_ID:GNU>:-Wno-array-bounds>)
   target_compile_definitions(${name} PRIVATE BOOST_TEST_DYN_LINK

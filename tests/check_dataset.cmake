@@ -1,7 +1,7 @@
 cmake_minimum_required(VERSION 3.16)  # policies of a script run with -P (IN_LIST)
 # The committed design dataset can never drift: regenerates it with curate_dataset from the shared
 # robots and the repo's curation files into WORK_DIR, and fails unless data/robots_screw.csv,
-# data/robots_dh.csv, data/joint_ranges.csv, docs/robots.md and docs/robots/*.svg equal the committed
+# data/robots_dh.csv, data/joint_ranges.csv, data/torque_budgets.csv, docs/robots.md and docs/robots/*.svg equal the committed
 # files byte for byte.
 # Likewise the gallery of the wild corpus, docs/wild (curate_dataset --robots tests/data/wild
 # --gallery docs/wild), which needs no shared data and is checked first.
@@ -36,7 +36,7 @@ execute_process(COMMAND "${EXE}" --robots "${SHARED_DIR}/robots" --curation "${S
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "curate_dataset failed (exit ${rc})")
 endif()
-compare_tree("${WORK_DIR}" "${SOURCE_DIR}" data/robots_screw.csv data/robots_dh.csv data/joint_ranges.csv docs/robots.md
+compare_tree("${WORK_DIR}" "${SOURCE_DIR}" data/robots_screw.csv data/robots_dh.csv data/joint_ranges.csv data/torque_budgets.csv docs/robots.md
              "docs/robots/*.svg")
 if(stale)
   message(FATAL_ERROR "the committed design dataset is stale: ${stale}\n"

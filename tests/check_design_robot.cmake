@@ -36,7 +36,7 @@ endif()
 file(STRINGS "${WORK_DIR}/one/evaluations.csv" lines)
 list(LENGTH lines n)
 list(GET lines 0 header)
-if(NOT n EQUAL 21 OR NOT header MATCHES "^seed,index,J,z1,z2,pa_mpjpe_sum_mm,n_tot,collision_percent,peak_torque_Nm,wave_pa_mpjpe_mm,wave_mpjpe_mm,wave_ik_not_converged,swim_pa_mpjpe_mm,")
+if(NOT n EQUAL 21 OR NOT header MATCHES "^seed,index,J,z1,z2,pa_mpjpe_sum_mm,n_tot,collision_percent,peak_torque_Nm,peak_torque_ratio,wave_pa_mpjpe_mm,wave_mpjpe_mm,wave_ik_not_converged,swim_pa_mpjpe_mm,")
   message(FATAL_ERROR "evaluations.csv: expected a header and 20 lines, got ${n} lines, header '${header}'")
 endif()
 

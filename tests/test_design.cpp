@@ -23,10 +23,12 @@
 #include "lego/design/joint_ranges.hpp"
 #include "lego/design/mirror.hpp"
 #include "lego/design/projection.hpp"
-#include "lego/design/robot_joint_ranges.hpp"
+#include "lego/design/robot_limits.hpp"
 #include "lego/design/screw_features.hpp"
+#include "lego/design/torque_budgets.hpp"
 #include "lego/io/load_robot.hpp"
 #include "lego/kinematics/fk.hpp"
+#include "support/random_models.hpp"
 
 namespace fs = std::filesystem;
 using namespace lego;
@@ -1108,6 +1110,142 @@ BOOST_AUTO_TEST_CASE(reader_rejects_malformed_files_with_file_and_line) {
 BOOST_AUTO_TEST_SUITE_END()
 
 }  // namespace ranges_cases
+
+// ---------------------------------------------------------------------------------------------
+// design/torque_budgets.hpp: per-slot torque budgets from the robots' effort limits, their file.
+namespace budgets_cases {
+
+using ranges_cases::elbow_robot;
+using ranges_cases::elbow_half;
+using ranges_cases::read_text;
+
+// elbow_robot with its right elbow's stated effort (N·m; 0 = none).
+CuratedRobot elbow_with_effort(Rng& rng, double effort) {
+  CuratedRobot r = elbow_robot(rng, 1, -1, 1, 0);
+  r.robot.sources[std::size_t(r.slots[full_offset(Group::elbow, Side::right)])].effort = effort;
+  return r;
+}
+
+BOOST_AUTO_TEST_SUITE(torque_budgets_table)
+
+// Medians by hand of limit / L⁴, L each robot's base-to-neck (encode_screw's scale); a robot without
+// a stated effort, or with a placeholder (1e9), does not count, and the other slots have no budget.
+BOOST_AUTO_TEST_CASE(median_of_limits_per_fourth_power_of_size) {
+  Rng rng(302);
+  const std::vector<CuratedRobot> robots = {elbow_with_effort(rng, 40), elbow_with_effort(rng, 10), elbow_with_effort(rng, 25),
+                                            elbow_with_effort(rng, 0), elbow_with_effort(rng, 1e9)};
+  BOOST_TEST(robot_torque_budgets(robots[4]).robots[elbow_half] == 0);
+  BOOST_TEST(robot_torque_budgets(robots[0]).robots[elbow_half] == 1);
+  BOOST_TEST(robot_torque_budgets(robots[0]).budget(elbow_half, encode_screw(robots[0]).scale) == 40.0, boost::test_tools::tolerance(1e-14));
+  std::vector<double> expected;
+  for (int i = 0; i < 3; ++i) expected.push_back(robots[std::size_t(i)].robot.sources[std::size_t(robots[std::size_t(i)].slots[full_offset(Group::elbow, Side::right)])].effort /
+                                                 std::pow(encode_screw(robots[std::size_t(i)]).scale, 4));
+  std::sort(expected.begin(), expected.end());
+  BOOST_TEST(expected.front() < expected.back());  // the synthetic robots differ in size
+  const TorqueBudgets t = torque_budgets(robots);
+  BOOST_TEST(t.robots[elbow_half] == 3);
+  BOOST_TEST(t.coefficient[elbow_half] == expected[1]);
+  for (int h = 0; h < half_slots; ++h)
+    if (h != elbow_half) BOOST_TEST((t.robots[std::size_t(h)] == 0 && t.coefficient[std::size_t(h)] == 0.0));
+  const TorqueBudgets two = torque_budgets(std::vector<CuratedRobot>{robots[0], robots[1]});
+  const auto scale4 = [&](int i) { return std::pow(encode_screw(robots[std::size_t(i)]).scale, 4); };
+  BOOST_TEST(two.coefficient[elbow_half] == (40 / scale4(0) + 10 / scale4(1)) / 2, boost::test_tools::tolerance(1e-15));
+}
+
+// A decoded design's joints get their slot's budget at its size, both arms alike, growing as L⁴;
+// joints without a slot name or a budget get 0.
+BOOST_AUTO_TEST_CASE(a_design_gets_its_slots_budgets_at_its_size) {
+  Rng rng(303);
+  TorqueBudgets t;
+  for (int h = 0; h < half_slots; ++h) t.coefficient[std::size_t(h)] = 100 + h, t.robots[std::size_t(h)] = 1;
+  t.coefficient[elbow_half] = 0, t.robots[elbow_half] = 0;  // a slot no robot states a limit for
+  const CuratedRobot r = elbow_with_effort(rng, 1);
+  const DecodedDesign d = decode_screw(half_vector(encode_screw(r)));
+  const Eigen::VectorXd b = joint_torque_budgets(d.model, t, 0.5), b2 = joint_torque_budgets(d.model, t, 1.0);
+  const int sr = d.model.find_joint("r_shoulder_0"), sl = d.model.find_joint("l_shoulder_0"), er = d.model.find_joint("r_elbow_0");
+  BOOST_REQUIRE((sr >= 0 && sl >= 0 && er >= 0));
+  const double shoulder = t.coefficient[half_offset(Group::shoulder)];
+  BOOST_TEST(b[sr] == shoulder * 0.0625);
+  BOOST_TEST(b[sl] == b[sr]);
+  BOOST_TEST(b2[sr] == 16 * b[sr]);
+  BOOST_TEST(b[er] == 0.0);
+  for (int j = 0; j < d.model.num_joints(); ++j) BOOST_TEST((b[j] > 0.0 || j == er || d.model.joint(j).name == "l_elbow_0"));
+  kinematics::Model unnamed = lego::testing::humanoid_upper_body();
+  BOOST_TEST(joint_torque_budgets(unnamed, t, 0.5).isZero());
+  BOOST_CHECK_THROW(joint_torque_budgets(d.model, t, 0.0), InvalidArgument);
+}
+
+// The committed data/torque_budgets.csv is the table of the curated robots, byte for byte; and the
+// budgets decrease down the arm, as the loads their joints carry do.
+BOOST_AUTO_TEST_CASE(table_of_the_curated_robots_is_the_committed_file) {
+  if (real_robots().empty()) {
+    BOOST_TEST_MESSAGE("skipped: no shared robots folder (" << LEGO_SHARED_DATA_DIR << "/robots) or no data/curation/*.xml");
+    return;
+  }
+  const fs::path file = fs::path(LEGO_SOURCE_DIR) / "data" / "torque_budgets.csv";
+  const TorqueBudgets t = torque_budgets(real_robots());
+  BOOST_TEST(torque_budgets_csv(t) == read_text(file));
+  const TorqueBudgets read = load_torque_budgets(file.string());
+  BOOST_TEST((read.coefficient == t.coefficient));
+  BOOST_TEST((read.robots == t.robots));
+  // The arm's main slots rest on most of the robots that state limits at all.
+  for (Group g : {Group::shoulder, Group::elbow, Group::wrist}) BOOST_TEST(t.robots[std::size_t(half_offset(g))] >= 12);
+  const double shoulder = t.coefficient[half_offset(Group::shoulder)], elbow = t.coefficient[elbow_half],
+               wrist = t.coefficient[half_offset(Group::wrist)];
+  BOOST_TEST(shoulder > elbow);
+  BOOST_TEST(elbow > wrist);
+}
+
+BOOST_AUTO_TEST_CASE(reader_rejects_malformed_files_with_file_and_line) {
+  TorqueBudgets t;
+  t.coefficient[4] = 1234.5, t.robots[4] = 7;
+  const std::string good = torque_budgets_csv(t);
+  const TorqueBudgets back = parse_torque_budgets(good, "good.csv");
+  BOOST_TEST((back.coefficient == t.coefficient && back.robots == t.robots));
+  std::vector<std::string> lines;
+  for (std::istringstream in(good);;) {
+    std::string l;
+    if (!std::getline(in, l)) break;
+    lines.push_back(l);
+  }
+  BOOST_REQUIRE(lines.size() == 2 + half_slots);  // comment, header, 20 rows
+  auto join = [](const std::vector<std::string>& ls) {
+    std::string out;
+    for (const std::string& l : ls) out += l + "\n";
+    return out;
+  };
+  auto expect_error = [&](const std::string& text, std::size_t line, const std::string& says) {
+    try {
+      parse_torque_budgets(text, "bad.csv");
+      BOOST_ERROR("accepted a malformed file (expected '" << says << "' at line " << line << ")");
+    } catch (const ParseError& e) {
+      BOOST_TEST(e.file() == "bad.csv");
+      BOOST_TEST(e.line() == line, "line " << e.line() << " for '" << says << "': " << e.what());
+      BOOST_TEST(e.message().find(says) != std::string::npos, e.what());
+    }
+  };
+  struct Bad { std::size_t line; std::string text; const char* says; };
+  for (const Bad& b : std::vector<Bad>{{2, "slot,robots,coefficient", "header"},
+                                       {3, "torso_1,0,0", "expected slot 'torso_0'"},
+                                       {4, "torso_1,-1,0", "robots"},
+                                       {5, "torso_2,1.5,0", "robots"},
+                                       {6, "torso_3,1,-2", "coefficient >= 0"},
+                                       {7, "torso_4,1,inf", "finite"},
+                                       {8, "torso_5,1", "3 fields"}}) {
+    std::vector<std::string> ls = lines;
+    ls[b.line - 1] = b.text;
+    expect_error(join(ls), b.line, b.says);
+  }
+  std::vector<std::string> missing(lines.begin(), lines.end() - 1), extra = lines;
+  extra.push_back(lines.back());
+  expect_error(join(missing), missing.size(), "expected 20 slots, got 19");
+  expect_error(join(extra), extra.size(), "end of the table");
+  BOOST_CHECK_THROW(load_torque_budgets((fs::temp_directory_path() / "lego_absent_budgets.csv").string()), ParseError);
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+}  // namespace budgets_cases
 
 // ---------------------------------------------------------------------------------------------
 // design/projection.hpp: snapping axes, merging anchors.

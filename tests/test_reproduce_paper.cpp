@@ -102,16 +102,19 @@ BOOST_AUTO_TEST_CASE(quick_run_writes_every_output) {
   const std::vector<std::vector<std::string>> designs = csv_rows(slurp(out / "best_designs.csv"));
   BOOST_TEST_REQUIRE(designs.size() == runs.size());
   BOOST_TEST(designs[0] == (std::vector<std::string>{"method", "motion", "run", "J", "pa_mpjpe_sum_mm", "n_tot", "collision_percent",
-                                                     "min_clearance_base_to_neck", "peak_torque_Nm"}),
+                                                     "min_clearance_base_to_neck", "peak_torque_Nm", "peak_torque_ratio"}),
              boost::test_tools::per_element());
   for (std::size_t r = 1; r < designs.size(); ++r) {
-    BOOST_TEST_REQUIRE(designs[r].size() == 9u, "design row " << r);
+    BOOST_TEST_REQUIRE(designs[r].size() == 10u, "design row " << r);
     BOOST_TEST((std::vector<std::string>(designs[r].begin(), designs[r].begin() + 3) ==
                 std::vector<std::string>(runs[r].begin(), runs[r].begin() + 3)));
     BOOST_TEST(designs[r][3] == runs[r][4], "row " << r << ": J " << designs[r][3] << " against the run's best " << runs[r][4]);
     double percent = -1;
     BOOST_TEST_REQUIRE(!lego::parse_finite_double(designs[r][6], percent));
     BOOST_TEST((percent >= 0 && percent <= 400));  // the set sums three motions' percentages
+    double ratio = -1;  // against the dataset's torque budgets, which reproduce_paper always loads
+    BOOST_TEST_REQUIRE(!lego::parse_finite_double(designs[r][9], ratio));
+    BOOST_TEST(ratio > 0);
   }
 
   for (const char* f : {"table1.md", "report.md"}) BOOST_TEST(slurp(out / f).find("| method |") != std::string::npos, f);

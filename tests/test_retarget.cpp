@@ -556,6 +556,51 @@ BOOST_AUTO_TEST_CASE(torque_term) {
   BOOST_CHECK_THROW(pipeline::objective(model, 20, motions, ws, bad), InvalidArgument);
 }
 
+// With torque budgets the torque term is the peak torque ratio: per motion the largest peak / budget
+// of the joints with a budget (the dataset's, at the stated size), and λ_τ weighs that. The ratio
+// hardly depends on the size the design is given (gravity torques and budgets both grow as L⁴, the
+// inertial ones as L⁵), the torques in N·m do.
+BOOST_AUTO_TEST_CASE(torque_budget_ratio) {
+  std::vector<retarget::HumanMotion> motions;
+  for (const char* id : {"141_16", "18_15"})
+    motions.push_back(pipeline::load_motion_file(std::string(LEGO_SOURCE_DIR) + "/data/motions/" + id + "_joi.csv"));
+  const io::CsvTable screw = io::load_csv_table(std::string(LEGO_SOURCE_DIR) + "/data/robots_screw.csv");
+  const design::DecodedDesign d = design::decode_screw(screw.values.row(0).transpose());
+  const design::TorqueBudgets budgets = design::load_torque_budgets(std::string(LEGO_SOURCE_DIR) + "/data/torque_budgets.csv");
+  pipeline::ObjectiveWorkspace ws;
+  const auto plain = pipeline::objective(d.model, d.n_tot, motions, ws);
+  pipeline::ObjectiveOptions o;
+  o.torques = true;
+  o.torque_budgets = budgets;
+  const auto J = pipeline::objective(d.model, d.n_tot, motions, ws, o);
+  BOOST_REQUIRE(J.ok());
+  BOOST_TEST(J.value == plain.value);
+  const Eigen::VectorXd b = design::joint_torque_budgets(d.model, budgets, 0.124);
+  BOOST_TEST((b.array() > 0).all());  // every slot of the dataset has a budget
+  const kinematics::Model body = design::design_dynamic_model(d.model, 0.124 / design::base_to_neck_length(d.model));
+  kinematics::Data data(body);
+  double sum = 0;
+  for (std::size_t m = 0; m < motions.size(); ++m) {
+    dynamics::TrajectoryTorques t;
+    dynamics::trajectory_torques(body, data, ws.results[m].joints, motions[m].frame_time, dynamics::standard_gravity(), t);
+    Eigen::Index j = 0;
+    const double ratio = (t.peak.array() / b.array()).maxCoeff(&j);
+    BOOST_TEST(J.motions[m].peak_torque_ratio == ratio);
+    BOOST_TEST(J.motions[m].peak_ratio_joint == int(j));
+    BOOST_TEST(J.motions[m].peak_torque == t.peak.maxCoeff());
+    sum += ratio;
+  }
+  BOOST_TEST(J.peak_torque_ratio == sum, boost::test_tools::tolerance(1e-14));
+  o.lambda_torque = 10;
+  BOOST_TEST(pipeline::objective(d.model, d.n_tot, motions, ws, o).value == plain.value + 10 * sum, boost::test_tools::tolerance(1e-12));
+  o.lambda_torque = 0;
+  o.torque_base_to_neck = 0.5;
+  const auto big = pipeline::objective(d.model, d.n_tot, motions, ws, o);
+  BOOST_TEST(big.peak_torque > 100 * J.peak_torque);
+  BOOST_TEST(big.peak_torque_ratio > J.peak_torque_ratio * 0.124 / 0.5);
+  BOOST_TEST(big.peak_torque_ratio < J.peak_torque_ratio * 0.5 / 0.124);
+}
+
 BOOST_AUTO_TEST_SUITE_END()
 
 BOOST_AUTO_TEST_SUITE(degenerate_designs)

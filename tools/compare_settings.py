@@ -7,7 +7,8 @@ DIR_A and DIR_B hold `reproduce_paper --methods screw_isoae,baseline,dh_isoae` r
 (e.g. the paper's and --feasibility, or --torque-weight); both have best_designs.csv (every run's
 best design scored again with self-collision checked and torques computed). Prints, in markdown, per
 method and motion set: the mean ± std of the best J, and A → B the means of Σ PA-MPJPE, N_tot, the
-percentage of frames in collision (C, per motion) and the peak torque (T, per motion, N·m); then the
+percentage of frames in collision (C, per motion), the peak torque (per motion, N·m) and its ratio to
+the dataset's budgets (per motion; data/torque_budgets.csv); then the
 one-sided exact Mann-Whitney p that Screw + IsoAE's best J is lower than each other method's
 (scipy), in both settings, and the methods ordered by mean J on the set.
 """
@@ -39,8 +40,8 @@ def main(argv):
     (la, da), (lb, db) = (a.split("=", 1) for a in argv)
     paper, feasible = load(da), load(db)
     methods = [m for m in LABELS if any(k[0] == m for k in paper)]
-    print(f"| method | motion | J ({la}) | J ({lb}) | Σ PA-MPJPE mm | N_tot | frames in collision % | peak torque N·m |")
-    print("|---|---|---:|---:|---:|---:|---:|---:|")
+    print(f"| method | motion | J ({la}) | J ({lb}) | Σ PA-MPJPE mm | N_tot | frames in collision % | peak torque N·m | peak torque / budget |")
+    print("|---|---|---:|---:|---:|---:|---:|---:|---:|")
     for m in methods:
         for s in SETS:
             a, b = paper[(m, s)], feasible[(m, s)]
@@ -51,7 +52,8 @@ def main(argv):
             per = 3 if s == "set" else 1
             cp = f"{st.mean(column(a, 'collision_percent')) / per:.1f} → {st.mean(column(b, 'collision_percent')) / per:.1f}"
             tq = f"{st.mean(column(a, 'peak_torque_Nm')) / per:.3f} → {st.mean(column(b, 'peak_torque_Nm')) / per:.3f}"
-            print(f"| {LABELS[m]} | {s} | {st.mean(ja):.1f} ± {st.stdev(ja):.1f} | {st.mean(jb):.1f} ± {st.stdev(jb):.1f} | {pa} | {nt} | {cp} | {tq} |")
+            tr = f"{st.mean(column(a, 'peak_torque_ratio')) / per:.2f} → {st.mean(column(b, 'peak_torque_ratio')) / per:.2f}"
+            print(f"| {LABELS[m]} | {s} | {st.mean(ja):.1f} ± {st.stdev(ja):.1f} | {st.mean(jb):.1f} ± {st.stdev(jb):.1f} | {pa} | {nt} | {cp} | {tq} | {tr} |")
     print()
     print("| setting | other method | " + " | ".join(f"p ({s})" for s in SETS) + " | order by mean J (set) |")
     print("|---|---|" + "---:|" * len(SETS) + "---|")

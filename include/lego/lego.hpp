@@ -57,6 +57,7 @@
 #include "lego/io/mjcf.hpp"
 #include "lego/io/robot.hpp"
 #include "lego/io/urdf.hpp"
+#include "lego/io/write_file.hpp"
 #include "lego/io/xml.hpp"
 
 #include "lego/plot/labels.hpp"

@@ -4,7 +4,7 @@
 // it. This header offers, per half-layout slot, the range the curated robots give the joint in that
 // slot instead: the median of their lower offsets (lower limit − A-pose value) and the median of
 // their upper offsets, over the robots whose slot holds a limited joint (right arm and centre: what
-// the 120-D vector encodes; computed by design/robot_joint_ranges.hpp). A slot no limited robot fills
+// the 120-D vector encodes; computed by design/robot_limits.hpp). A slot no limited robot fills
 // keeps the ±150° default.
 //
 // Sense. An angle's sign is tied to the axis sense. Encoding never flips an axis (ω is the file's axis

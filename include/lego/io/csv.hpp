@@ -24,7 +24,9 @@ struct CsvTable {
   std::vector<std::pair<std::string, std::string>> comments;  // in file order
   std::vector<std::string> header;                             // every column, the id column included
   std::vector<std::string> ids;
-  Eigen::MatrixXd values;  // rows × (header.size() − 1)
+  Eigen::MatrixXd values;          // rows × (header.size() − 1)
+  std::vector<std::size_t> lines;  // per row, its line in the text (1-based; 0 for a table built in code)
+  std::size_t header_line = 0;     // the header's line
 
   // The value of comment `key`, or throws ParseError naming `source`.
   const std::string& comment(const std::string& key, const std::string& source) const {
@@ -75,6 +77,7 @@ inline CsvTable parse_csv_table(std::string_view text, const std::string& source
     if (!have_header) {
       if (fields.size() < 2) throw ParseError(source, line_no, 1, "expected a header with an id column and at least one value column");
       for (auto f : fields) t.header.emplace_back(f);
+      t.header_line = line_no;
       have_header = true;
       continue;
     }
@@ -82,6 +85,7 @@ inline CsvTable parse_csv_table(std::string_view text, const std::string& source
       throw ParseError(source, line_no, 1, "expected " + std::to_string(t.header.size()) + " fields, got " +
                                                std::to_string(fields.size()));
     t.ids.emplace_back(fields[0]);
+    t.lines.push_back(line_no);
     std::size_t column = fields[0].size() + 2;
     for (std::size_t i = 1; i < fields.size(); ++i) {
       double v = 0;

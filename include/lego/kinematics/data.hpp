@@ -36,14 +36,17 @@ struct IkScratch {
   std::vector<int> free;             // the free joints of an active-set pass
 };
 
-// Scratch of inverse dynamics (dynamics/rnea.hpp): per joint's body, its spatial velocity (ω, v) and
-// acceleration (α, a) at the world origin and the spatial force (n, f) it passes to its parent.
+// Scratch of inverse dynamics (dynamics/rnea.hpp): per joint, its screw (s_ω, s_v), its body's
+// spatial velocity (ω, v) and acceleration (α, a) at the world origin and the spatial force (n, f) it
+// passes to its parent; padded 4-vectors (w = 0) like fk's motions, one joint's together.
 template <class S>
 struct DynamicsScratch {
-  explicit DynamicsScratch(int n)
-      : omega(std::size_t(n)), velocity(std::size_t(n)), alpha(std::size_t(n)), acceleration(std::size_t(n)),
-        moment(std::size_t(n)), force(std::size_t(n)) {}
-  std::vector<Vector3<S>> omega, velocity, alpha, acceleration, moment, force;
+  using Column = typename PaddedMotion<S>::Column;
+  struct Body {
+    Column screw_omega, screw_v, omega, velocity, alpha, acceleration, moment, force;
+  };
+  explicit DynamicsScratch(int n) : bodies(std::size_t(n)) {}
+  std::vector<Body> bodies;
 };
 
 // The buffers the algorithms work in. Internal: their layout and meaning may change at any time;

@@ -71,11 +71,10 @@ void space_jacobian_unchecked(const ModelTpl<S>& model, const DataTpl<S>& data, 
 }
 }  // namespace detail
 
-// World motion of every joint's body, world axes and anchors, and frame poses at configuration q.
-// Throws InvalidArgument if data was made for another model, or q has the wrong size or a
-// non-finite entry.
+namespace detail {
+// fk without the frames: every joint's world motion, axis and anchor (what inverse dynamics needs).
 template <class S, class D>
-void fk(const ModelTpl<S>& model, DataTpl<S>& data, const Eigen::MatrixBase<D>& q) {
+void fk_joints(const ModelTpl<S>& model, DataTpl<S>& data, const Eigen::MatrixBase<D>& q) {
   const auto& screws = model.screws();
   const int n = model.num_joints();
   detail::check_data(model, data, "fk");
@@ -130,6 +129,13 @@ void fk(const ModelTpl<S>& model, DataTpl<S>& data, const Eigen::MatrixBase<D>& 
       data.anchor.col(j) = anchor.template head<3>();
     }
   }
+}
+
+// The frames' world poses from the joints' motions fk_joints left in data.
+template <class S>
+void fk_frames(const ModelTpl<S>& model, DataTpl<S>& data) {
+  using Motion = PaddedMotion<S>;
+  const auto& motion = data.scratch.padded_motion;
   // By iterator, not up to num_frames(): that bound would be the entry check's, held in a register
   // through the joint loop (a spill per joint).
   SE3Tpl<S>* pose = data.frame_pose.data();
@@ -147,6 +153,16 @@ void fk(const ModelTpl<S>& model, DataTpl<S>& data, const Eigen::MatrixBase<D>& 
     out.R.col(2) = G.rotate(R(0, 2), R(1, 2), R(2, 2)).template head<3>();
     out.p = G.apply(F_pose.p.x(), F_pose.p.y(), F_pose.p.z()).template head<3>();
   }
+}
+}  // namespace detail
+
+// World motion of every joint's body, world axes and anchors, and frame poses at configuration q.
+// Throws InvalidArgument if data was made for another model, or q has the wrong size or a
+// non-finite entry.
+template <class S, class D>
+void fk(const ModelTpl<S>& model, DataTpl<S>& data, const Eigen::MatrixBase<D>& q) {
+  detail::fk_joints(model, data, q);
+  detail::fk_frames(model, data);
 }
 
 // ∂p/∂q (3 × n) of the world point p carried by joint `joint` (-1 = base), after fk().

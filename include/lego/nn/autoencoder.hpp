@@ -16,6 +16,7 @@
 #include <cmath>
 #include <numeric>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "lego/core/error.hpp"
@@ -164,12 +165,13 @@ struct TrainHistoryTpl {
   std::vector<Scalar> total, reconstruction, isometric;
 };
 
-// Trains ae on the columns of data (In × N, one sample per column) as described in the file comment.
-// Throws InvalidArgument on bad options or non-finite data, Error if the loss stops being finite.
-template <class Scalar, int In, int H1, int H2, int Latent, class Derived>
-TrainHistoryTpl<Scalar> train(AutoencoderTpl<Scalar, In, H1, H2, Latent>& ae, const Eigen::MatrixBase<Derived>& data,
-                              const TrainOptionsTpl<Scalar>& options) {
-  require(data.rows() == In, "train: data must have In rows (one sample per column)");
+namespace detail {
+// train() on data of one concrete type: one instantiation per network shape, whatever expression
+// train() was given, so that a program can compile it once (an explicit instantiation elsewhere and
+// `extern template` here, as pipeline/latent_models.hpp offers for the paper's shapes).
+template <class Scalar, int In, int H1, int H2, int Latent>
+TrainHistoryTpl<Scalar> train_columns(AutoencoderTpl<Scalar, In, H1, H2, Latent>& ae, const Eigen::Matrix<Scalar, In, Eigen::Dynamic>& data,
+                                      const TrainOptionsTpl<Scalar>& options) {
   require(data.cols() >= 1, "train: no samples");
   require(options.epochs >= 0 && options.batch_size >= 1, "train: epochs ≥ 0 and batch_size ≥ 1 required");
   require(data.allFinite(), "train: data contains NaN or infinity");
@@ -217,6 +219,20 @@ TrainHistoryTpl<Scalar> train(AutoencoderTpl<Scalar, In, H1, H2, Latent>& ae, co
     if (iso) history.isometric.push_back(sum_iso / Scalar(N));
   }
   return history;
+}
+}  // namespace detail
+
+// Trains ae on the columns of data (In × N, one sample per column) as described in the file comment.
+// Throws InvalidArgument on bad options or non-finite data, Error if the loss stops being finite.
+template <class Scalar, int In, int H1, int H2, int Latent, class Derived>
+TrainHistoryTpl<Scalar> train(AutoencoderTpl<Scalar, In, H1, H2, Latent>& ae, const Eigen::MatrixBase<Derived>& data,
+                              const TrainOptionsTpl<Scalar>& options) {
+  using Columns = Eigen::Matrix<Scalar, In, Eigen::Dynamic>;
+  require(data.rows() == In, "train: data must have In rows (one sample per column)");
+  if constexpr (std::is_same_v<Derived, Columns>)
+    return detail::train_columns(ae, data.derived(), options);
+  else
+    return detail::train_columns(ae, Columns(data), options);
 }
 
 using TrainOptions = TrainOptionsTpl<double>;

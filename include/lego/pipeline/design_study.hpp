@@ -109,6 +109,7 @@ struct DesignStudyTpl {
   std::vector<StudyEvaluationTpl<Scalar>> evaluations;   // run by run, each in evaluation order
   int best_run = -1;                                     // the run of the lowest finite best (the first of equal ones)
   opt::BoxTpl<Scalar> box;                               // the box that was searched
+  bool torque_ratio = false;                             // J's torque term was the peak torque ratio (torque budgets)
 
   const StudyEvaluationTpl<Scalar>* best() const {
     if (best_run < 0) return nullptr;
@@ -122,15 +123,15 @@ using DesignStudy = DesignStudyTpl<double>;
 
 // The terms of J of every evaluated design, for a Pareto front (opt/pareto.hpp): one column per
 // evaluation, rows Σ PA-MPJPE (mm), N_tot, and when asked the percentage of frames in collision C
-// and the peak torque T (N·m); +∞ in every row for a design that could not be scored. `labels` names
-// the rows.
+// and the torque term T (the peak torque in N·m, or its ratio to the budgets when the study had them);
+// +∞ in every row for a design that could not be scored. `labels` names the rows.
 template <class S>
 MatrixX<S> study_terms(const DesignStudyTpl<S>& study, bool collisions, bool torques, std::vector<std::string>* labels = nullptr) {
   const int m = 2 + int(collisions) + int(torques);
   if (labels) {
     *labels = {"Σ PA-MPJPE (mm)", "N_tot"};
     if (collisions) labels->push_back("frames in collision (%)");
-    if (torques) labels->push_back("peak torque (N·m)");
+    if (torques) labels->push_back(study.torque_ratio ? "peak torque / budget" : "peak torque (N·m)");
   }
   MatrixX<S> out(m, Eigen::Index(study.evaluations.size()));
   for (std::size_t i = 0; i < study.evaluations.size(); ++i) {
@@ -144,7 +145,7 @@ MatrixX<S> study_terms(const DesignStudyTpl<S>& study, bool collisions, bool tor
     col[r++] = J.pa_mpjpe_sum_mm;
     col[r++] = S(J.n_tot);
     if (collisions) col[r++] = J.collision_percent;
-    if (torques) col[r++] = J.peak_torque;
+    if (torques) col[r++] = study.torque_ratio ? J.peak_torque_ratio : J.peak_torque;
   }
   return out;
 }
@@ -161,7 +162,7 @@ DesignStudyTpl<S> design_study(const LatentModelsTpl<S>& models, const std::vect
   require(eo.runs >= 1, "design_study: runs must be >= 1");
   const Method m = options.method;
   const SearchSpec spec = method_search(m, eo);
-  DesignStudyTpl<S> study{{}, {}, -1, search_box(models, m, spec, eo.box_half_width)};
+  DesignStudyTpl<S> study{{}, {}, -1, search_box(models, m, spec, eo.box_half_width), eo.objective.torque_budgets.has_value()};
   const std::vector<std::uint64_t> seeds = run_seeds(eo.master_seed, eo.runs);
   std::vector<opt::SearchRunTpl<S>> runs;
   std::vector<Rng> rngs;
@@ -253,3 +254,14 @@ DesignStudyTpl<S> design_study(const LatentModelsTpl<S>& models, const std::vect
 }
 
 }  // namespace lego::pipeline
+
+// Compiled in cmake/instances.cpp for programs built with LEGO_COMPILED_INSTANCES (pipeline/protocol.hpp).
+#define LEGO_DESIGN_STUDY_INSTANCES(prefix) \
+  prefix template pipeline::DesignStudyTpl<double> pipeline::design_study(                                             \
+      const pipeline::LatentModelsTpl<double>&, const std::vector<retarget::HumanMotionTpl<double>>&,                    \
+      const pipeline::DesignStudyOptionsTpl<double>&);
+#ifdef LEGO_COMPILED_INSTANCES
+namespace lego {
+LEGO_DESIGN_STUDY_INSTANCES(extern)
+}  // namespace lego
+#endif

@@ -6,8 +6,9 @@
 // percentage of frames in collision (summed over the motions like PA-MPJPE); λ_c = 0 and collisions
 // off is the paper's J. With ObjectiveOptions::torques, every design is also given its link volumes'
 // mass at a stated size and the joint torques along each retargeted motion are computed
-// (dynamics/trajectory.hpp); J gains λ_τ · T with T the motions' peak torques (N·m), weighted and
-// summed (docs/dynamics.md).
+// (dynamics/trajectory.hpp); J gains λ_τ · T with T the motions' peak torques, weighted and summed:
+// in N·m, or with torque budgets (design/torque_budgets.hpp) as the largest ratio of a joint's peak
+// torque to its budget, 1 = at the curated robots' limit (docs/dynamics.md).
 //
 // PA-MPJPE is taken over the 6 JOI (shoulders, elbows, wrists). The base and the neck are left out:
 // the base is the origin of both the human (pelvis frame) and the robot, so it only adds a point the
@@ -28,6 +29,7 @@
 #include "lego/design/decode.hpp"
 #include "lego/design/joint_ranges.hpp"
 #include "lego/design/link_volumes.hpp"
+#include "lego/design/torque_budgets.hpp"
 #include "lego/dynamics/trajectory.hpp"
 #include "lego/kinematics/model.hpp"
 #include "lego/metrics/mpjpe.hpp"
@@ -52,10 +54,13 @@ struct ObjectiveOptionsTpl {
   std::optional<design::JointRangesTpl<Scalar>> ranges;
   // Joint torques: the design as a body of its link volumes (density volumes.density) with a
   // base-to-neck of torque_base_to_neck metres (the paper's hardware: 124 mm), gravity −9.81 along z;
-  // λ_τ in mm per N·m of peak torque.
+  // λ_τ in mm per N·m of peak torque, or with torque_budgets per unit of the peak torque ratio (the
+  // largest peak / budget of the joints that have a budget, the budgets at torque_base_to_neck;
+  // unused with torques off).
   bool torques = false;
   Scalar torque_base_to_neck = Scalar(0.124);
   Scalar lambda_torque = Scalar(0);
+  std::optional<design::TorqueBudgetsTpl<Scalar>> torque_budgets;
   retarget::RetargetOptionsTpl<Scalar> retarget;
 };
 using ObjectiveOptions = ObjectiveOptionsTpl<double>;
@@ -75,6 +80,9 @@ struct MotionScoreTpl {
   // the joint that needs it (-1: none).
   Scalar peak_torque = 0;
   int peak_torque_joint = -1;
+  // With torque budgets too: the largest peak |τ| / budget of the joints with a budget, and that joint.
+  Scalar peak_torque_ratio = 0;
+  int peak_ratio_joint = -1;
 
   // The percentage of frames in collision (the objective's C of this motion).
   Scalar collision_percent() const { return frames > 0 ? Scalar(100) * Scalar(collision_frames) / Scalar(frames) : Scalar(0); }
@@ -87,7 +95,8 @@ struct ObjectiveValueTpl {
   Scalar value = ScalarTraits<Scalar>::infinity();
   Scalar pa_mpjpe_sum_mm = ScalarTraits<Scalar>::infinity();
   Scalar collision_percent = 0;  // C: the motions' percentages of frames in collision, weighted and summed
-  Scalar peak_torque = 0;        // T: the motions' peak torques (N·m), weighted and summed
+  Scalar peak_torque = 0;        // the motions' peak torques (N·m), weighted and summed
+  Scalar peak_torque_ratio = 0;  // with torque budgets: the motions' peak torque ratios, weighted and summed
   int n_tot = 0;
   std::vector<MotionScoreTpl<Scalar>> motions;  // in the order of the motion set
   std::string failure;                          // empty when value is finite
@@ -106,6 +115,7 @@ struct ObjectiveWorkspaceTpl {
   std::optional<kinematics::ModelTpl<Scalar>> body;
   std::optional<kinematics::DataTpl<Scalar>> body_data;
   dynamics::TrajectoryTorquesTpl<Scalar> torques;
+  VectorX<Scalar> budgets;  // with torque budgets: the current design's, per joint (0 = none)
 };
 using ObjectiveWorkspace = ObjectiveWorkspaceTpl<double>;
 
@@ -131,20 +141,22 @@ namespace detail {
 // motion by motion in order, plus λ_joint · n_tot; +∞ with a reason when it is not finite.
 template <class S>
 void finish_objective(ObjectiveValueTpl<S>& J, const ObjectiveOptionsTpl<S>& options) {
-  S sum(0), collisions(0), torque(0);
+  S sum(0), collisions(0), torque(0), ratio(0);
   for (std::size_t m = 0; m < J.motions.size(); ++m) {
     const S w = options.weights.empty() ? S(1) : options.weights[m];
     sum += w * J.motions[m].pa_mpjpe_mm;
     collisions += w * J.motions[m].collision_percent();
     torque += w * J.motions[m].peak_torque;
+    ratio += w * J.motions[m].peak_torque_ratio;
   }
   J.pa_mpjpe_sum_mm = sum;
   J.collision_percent = collisions;
   J.peak_torque = torque;
+  J.peak_torque_ratio = ratio;
   S value = sum + options.lambda_joint * S(J.n_tot);
   // Added only when weighted: exactly the paper's J at λ = 0.
   if (options.lambda_collision != S(0)) value += options.lambda_collision * collisions;
-  if (options.lambda_torque != S(0)) value += options.lambda_torque * torque;
+  if (options.lambda_torque != S(0)) value += options.lambda_torque * (options.torque_budgets ? ratio : torque);
   if (!std::isfinite(value)) {
     J.failure = "non-finite objective";
     return;
@@ -184,6 +196,7 @@ ObjectiveValueTpl<S> objective(const kinematics::ModelTpl<S>& model, int n_tot, 
     ws.body_data.reset();
     ws.body.emplace(design::design_dynamic_model(model, S(options.torque_base_to_neck / design::base_to_neck_length(model)), options.volumes));
     ws.body_data.emplace(*ws.body);
+    if (options.torque_budgets) ws.budgets = design::joint_torque_budgets(model, *options.torque_budgets, S(options.torque_base_to_neck));
   }
   ObjectiveValueTpl<S> J;
   J.n_tot = n_tot;
@@ -211,6 +224,9 @@ ObjectiveValueTpl<S> objective(const kinematics::ModelTpl<S>& model, int n_tot, 
         Eigen::Index joint = 0;
         score.peak_torque = ws.torques.peak.maxCoeff(&joint);
         score.peak_torque_joint = int(joint);
+        for (Eigen::Index j = 0; options.torque_budgets && j < ws.budgets.size(); ++j)
+          if (ws.budgets[j] > S(0) && ws.torques.peak[j] / ws.budgets[j] > score.peak_torque_ratio)
+            score.peak_torque_ratio = ws.torques.peak[j] / ws.budgets[j], score.peak_ratio_joint = int(j);
       }
     }
   }
@@ -257,3 +273,14 @@ ObjectiveValueTpl<S> objective(const Eigen::MatrixBase<D>& x, const std::vector<
 }
 
 }  // namespace lego::pipeline
+
+// Compiled in cmake/instances.cpp for programs built with LEGO_COMPILED_INSTANCES (pipeline/protocol.hpp).
+#define LEGO_OBJECTIVE_INSTANCES(prefix) \
+  prefix template pipeline::ObjectiveValueTpl<double> pipeline::detail::objective(                                      \
+      const kinematics::ModelTpl<double>&, int, const retarget::HumanMotionTpl<double>*, std::size_t,                     \
+      pipeline::ObjectiveWorkspaceTpl<double>&, const pipeline::ObjectiveOptionsTpl<double>&);
+#ifdef LEGO_COMPILED_INSTANCES
+namespace lego {
+LEGO_OBJECTIVE_INSTANCES(extern)
+}  // namespace lego
+#endif

@@ -20,6 +20,28 @@ template <class Scalar, int In, int Latent>
 using PaperAutoencoderTpl = nn::AutoencoderTpl<Scalar, In, paper_hidden_1, paper_hidden_2, Latent>;
 template <int In, int Latent> using PaperAutoencoder = PaperAutoencoderTpl<double, In, Latent>;
 
+}  // namespace lego::pipeline
+
+// Compiled instances. The pipeline's costliest templates to compile are declared, in double, as
+// LEGO_<NAME>_INSTANCES(prefix) at the end of their headers (here the training of the paper's three
+// shapes, 120 → 2, 120 → 3, 105 → 2, whatever expression is trained on; retarget, objective,
+// run_experiments, design_study): `extern` in a program built with LEGO_COMPILED_INSTANCES, which takes
+// them from one translation unit instead (cmake/instances.cpp: the lego_instances library of this
+// project's build); nothing otherwise, so the library stays header-only.
+#define LEGO_TRAINING_INSTANCE(prefix, In, Latent)                                                                     \
+  prefix template nn::TrainHistoryTpl<double> nn::detail::train_columns(pipeline::PaperAutoencoderTpl<double, In, Latent>&, \
+                                                                        const Eigen::Matrix<double, In, Eigen::Dynamic>&,   \
+                                                                        const nn::TrainOptionsTpl<double>&);
+#define LEGO_TRAINING_INSTANCES(prefix) \
+  LEGO_TRAINING_INSTANCE(prefix, 120, 2) LEGO_TRAINING_INSTANCE(prefix, 120, 3) LEGO_TRAINING_INSTANCE(prefix, 105, 2)
+#ifdef LEGO_COMPILED_INSTANCES
+namespace lego {
+LEGO_TRAINING_INSTANCES(extern)
+}  // namespace lego
+#endif
+
+namespace lego::pipeline {
+
 // App. E: 10 runs per model from the master seed 123456789 over the box [−15, 15]^d.
 inline constexpr std::uint64_t paper_master_seed = 123456789;
 inline constexpr int paper_runs = 10;

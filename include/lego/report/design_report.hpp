@@ -31,7 +31,7 @@ inline std::vector<std::string> unique_names(const std::vector<std::string>& nam
 }
 
 // seed,index,J, the point z1..zd, then J's terms: pa_mpjpe_sum_mm (weighted), n_tot, collision_percent
-// and peak_torque_Nm (weighted sums; 0 when not scored), per motion its PA-MPJPE,
+// peak_torque_Nm and peak_torque_ratio (weighted sums; 0 when not scored), per motion its PA-MPJPE,
 // MPJPE and IK frames that did not converge, and the failure (empty when scored). One line per
 // evaluation, run by run; numbers at 17 significant digits (they read back exactly).
 template <class S>
@@ -40,7 +40,7 @@ std::string evaluations_csv(const pipeline::DesignStudyTpl<S>& study, const std:
   const Eigen::Index d = study.box.dim();
   std::string csv = "seed,index,J";
   for (Eigen::Index i = 1; i <= d; ++i) csv += ",z" + std::to_string(i);
-  csv += ",pa_mpjpe_sum_mm,n_tot,collision_percent,peak_torque_Nm";
+  csv += ",pa_mpjpe_sum_mm,n_tot,collision_percent,peak_torque_Nm,peak_torque_ratio";
   for (const auto& n : names) csv += "," + n + "_pa_mpjpe_mm," + n + "_mpjpe_mm," + n + "_ik_not_converged";
   csv += ",failure\n";
   auto num = [](double v) { return plot::format("%.17g", v); };
@@ -48,7 +48,7 @@ std::string evaluations_csv(const pipeline::DesignStudyTpl<S>& study, const std:
     csv += std::to_string(study.runs[std::size_t(e.run)].seed) + "," + std::to_string(e.index) + "," + num(double(e.J.value));
     for (Eigen::Index i = 0; i < d; ++i) csv += "," + num(double(e.z(i)));
     csv += "," + num(double(e.J.pa_mpjpe_sum_mm)) + "," + std::to_string(e.J.n_tot) + "," + num(double(e.J.collision_percent)) + "," +
-           num(double(e.J.peak_torque));
+           num(double(e.J.peak_torque)) + "," + num(double(e.J.peak_torque_ratio));
     for (std::size_t m = 0; m < names.size(); ++m) {
       if (m < e.J.motions.size()) {
         const auto& s = e.J.motions[m];

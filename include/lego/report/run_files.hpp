@@ -33,28 +33,29 @@ std::string runs_csv(const std::vector<pipeline::CellTpl<S>>& cells) {
   return csv;
 }
 
-// method,motion,run,J,pa_mpjpe_sum_mm,n_tot,collision_percent,min_clearance_base_to_neck,peak_torque_Nm: one row per
+// method,motion,run,J,pa_mpjpe_sum_mm,n_tot,collision_percent,min_clearance_base_to_neck,peak_torque_Nm,peak_torque_ratio: one row per
 // run of `cells` from its rescored best design `scores` (rescore_best_designs); a run that scored
 // nothing has J inf and empty parts.
 template <class S>
 std::string best_designs_csv(const std::vector<pipeline::CellTpl<S>>& cells,
                              const std::vector<std::vector<pipeline::ObjectiveValueTpl<S>>>& scores) {
   require(scores.size() == cells.size(), "best_designs_csv: one score list per cell expected");
-  std::string csv = "method,motion,run,J,pa_mpjpe_sum_mm,n_tot,collision_percent,min_clearance_base_to_neck,peak_torque_Nm\n";
+  std::string csv = "method,motion,run,J,pa_mpjpe_sum_mm,n_tot,collision_percent,min_clearance_base_to_neck,peak_torque_Nm,peak_torque_ratio\n";
   for (std::size_t c = 0; c < cells.size(); ++c) {
     require(scores[c].size() == cells[c].runs.size(), "best_designs_csv: one score per run expected");
     for (std::size_t k = 0; k < cells[c].runs.size(); ++k) {
       const auto& J = scores[c][k];
       csv += std::string(pipeline::method_name(cells[c].method)) + "," + cells[c].motion + "," + std::to_string(k) + ",";
       if (!J.ok()) {
-        csv += "inf,,,,,\n";
+        csv += "inf,,,,,,\n";
         continue;
       }
       double clearance = std::numeric_limits<double>::infinity();
       for (const auto& m : J.motions) clearance = std::min(clearance, double(m.min_clearance));
       csv += plot::format("%.17g", double(J.value)) + "," + plot::format("%.17g", double(J.pa_mpjpe_sum_mm)) + "," +
              std::to_string(J.n_tot) + "," + plot::format("%.17g", double(J.collision_percent)) + "," +
-             plot::format("%.17g", clearance) + "," + plot::format("%.17g", double(J.peak_torque)) + "\n";
+             plot::format("%.17g", clearance) + "," + plot::format("%.17g", double(J.peak_torque)) + "," +
+             plot::format("%.17g", double(J.peak_torque_ratio)) + "\n";
     }
   }
   return csv;

@@ -1,7 +1,9 @@
 #pragma once
-// The dataset's joint ranges (design/joint_ranges.hpp) from the curated robots: per half-layout
-// slot, the medians of the limited robots' offsets from their A-pose, in the sense of the slot's
-// reference direction (curate_dataset writes them to data/joint_ranges.csv; docs/feasibility.md).
+// What the curated robots' files say their joints may do, per half-layout slot: the dataset's joint
+// ranges (design/joint_ranges.hpp: the medians of the limited robots' offsets from their A-pose, in
+// the sense of the slot's reference direction; data/joint_ranges.csv, docs/feasibility.md) and
+// torque budgets (design/torque_budgets.hpp: the median effort limit per fourth power of size;
+// data/torque_budgets.csv, docs/dynamics.md). curate_dataset writes both files.
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -12,6 +14,7 @@
 
 #include "lego/design/detail/curated_robot.hpp"
 #include "lego/design/joint_ranges.hpp"
+#include "lego/design/torque_budgets.hpp"
 #include "lego/design/screw_features.hpp"
 
 namespace lego::design {
@@ -66,6 +69,44 @@ JointRangesTpl<S> joint_ranges(const std::vector<CuratedRobotTpl<S>>& robots) {
     r.upper = detail::median(upper);
     r.axis = e;
     r.robots = int(samples[h].size());
+  }
+  return out;
+}
+
+// One robot's own torque budgets: per half-layout slot whose hinge states an effort limit
+// (io::JointSource::effort; placeholders ≥ placeholder_effort left out), limit / L⁴ with L its
+// base-to-neck length in metres (encode_screw's scale), so that joint_torque_budgets at L gives its
+// design exactly the robot's limits; robots = 1 there, 0 elsewhere. Throws what encode_screw throws.
+template <class S>
+TorqueBudgetsTpl<S> robot_torque_budgets(const CuratedRobotTpl<S>& r) {
+  const S size = encode_screw(r).scale;
+  TorqueBudgetsTpl<S> out;
+  for (int h = 0; h < half_slots; ++h) {
+    const int j = r.slots[full_of_half(h)];
+    // Decoded joints are hinges: a slide's limit (N, e.g. a torso lift's) is no torque budget.
+    if (j < 0 || r.robot.model.joint(j).type != kinematics::JointType::revolute) continue;
+    const S effort = r.robot.sources[std::size_t(j)].effort;
+    if (!(effort > S(0)) || !(effort < S(placeholder_effort))) continue;
+    out.coefficient[std::size_t(h)] = effort / S(std::pow(size, torque_size_exponent));
+    out.robots[std::size_t(h)] = 1;
+  }
+  return out;
+}
+
+// The dataset's torque budgets: per half-layout slot, the median of robot_torque_budgets over the
+// robots that state a limit for it.
+template <class S>
+TorqueBudgetsTpl<S> torque_budgets(const std::vector<CuratedRobotTpl<S>>& robots) {
+  std::array<std::vector<S>, half_slots> samples;
+  for (const CuratedRobotTpl<S>& r : robots) {
+    const TorqueBudgetsTpl<S> own = robot_torque_budgets(r);
+    for (int h = 0; h < half_slots; ++h)
+      if (own.robots[std::size_t(h)]) samples[h].push_back(own.coefficient[std::size_t(h)]);
+  }
+  TorqueBudgetsTpl<S> out;
+  for (int h = 0; h < half_slots; ++h) {
+    out.robots[std::size_t(h)] = int(samples[h].size());
+    if (!samples[h].empty()) out.coefficient[std::size_t(h)] = detail::median(samples[h]);
   }
   return out;
 }

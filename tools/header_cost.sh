@@ -33,12 +33,22 @@ fi
 tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
 
+# The headers that need an optional system library (CMake's LEGO_OPTIONAL_HEADERS) get its include
+# directories; without the library they are left out.
+mpi_inc="$(pkg-config --cflags-only-I ompi 2>/dev/null || true)"
+if [ -z "$mpi_inc" ]; then
+  kept=()
+  for h in "${headers[@]}"; do [ "$h" = lego/core/mpi_map.hpp ] || kept+=("$h"); done
+  headers=("${kept[@]}")
+fi
+
 # best_of HEADER -> "seconds megabytes" (the fastest run and its peak resident set).
 best_of() {
   printf '#include <%s>\nint main() { return 0; }\n' "$1" > "$tmp/tu.cpp"
-  local best="" mem=""
+  local best="" mem="" extra=""
+  [ "$1" = lego/core/mpi_map.hpp ] && extra="$mpi_inc"
   for _ in $(seq "$repeat"); do
-    /usr/bin/time -f '%e %M' -o "$tmp/time" "$cxx" -O2 -std=c++17 -I"$root/include" $eigen_inc -c "$tmp/tu.cpp" -o "$tmp/tu.o"
+    /usr/bin/time -f '%e %M' -o "$tmp/time" "$cxx" -O2 -std=c++17 -I"$root/include" $eigen_inc $extra -c "$tmp/tu.cpp" -o "$tmp/tu.o"
     read -r s kb < "$tmp/time"
     if [ -z "$best" ] || awk -v a="$s" -v b="$best" 'BEGIN{exit !(a<b)}'; then best="$s"; mem="$kb"; fi
   done

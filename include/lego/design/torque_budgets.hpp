@@ -55,12 +55,11 @@ VectorX<S> joint_torque_budgets(const kinematics::ModelTpl<S>& model, const Torq
   require(base_to_neck > S(0) && std::isfinite(double(base_to_neck)), "joint_torque_budgets: base_to_neck must be positive");
   constexpr int shift = half_slots - half_offset(Group::girdle);  // right arm slot → left arm slot
   VectorX<S> out = VectorX<S>::Zero(model.num_joints());
-  for (int j = 0; j < model.num_joints(); ++j)
-    for (int h = 0; h < half_slots; ++h) {
-      const int s = full_of_half(h);
-      const std::string& name = model.joint(j).name;
-      if (name == slot_name(s) || (is_arm_group(half_group(h)) && name == slot_name(s - shift))) out[j] = budgets.budget(h, base_to_neck);
-    }
+  for (int h = 0; h < half_slots; ++h) {
+    const int s = full_of_half(h);
+    for (const int j : {model.find_joint(slot_name(s)), is_arm_group(half_group(h)) ? model.find_joint(slot_name(s - shift)) : -1})
+      if (j >= 0) out[j] = budgets.budget(h, base_to_neck);
+  }
   return out;
 }
 

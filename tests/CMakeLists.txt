@@ -1,12 +1,24 @@
 find_package(Boost 1.74 REQUIRED COMPONENTS unit_test_framework)
 
-# lego_add_test(NAME [SOURCES extra.cpp...] [LIBS target...] [ARGS arg...])
-# Builds tests/NAME.cpp (Boost.Test, dynamic runtime) and registers it with ctest.
+# lego_add_test(NAME [NATIVE FROM test_file] [SOURCES extra.cpp...] [LIBS target...] [ARGS arg...])
+# Builds tests/NAME.cpp (or FROM.cpp; Boost.Test, dynamic runtime) and registers it with ctest.
+# NATIVE compiles it for this machine (-march=native) without the compiled instances, so that it runs
+# the SIMD kernels the portable build leaves out (AVX2 / AVX-512, as the benchmarks and a user's
+# -march=native build get them).
 # Tests find the shared data and the repo through LEGO_SHARED_DATA_DIR / LEGO_SOURCE_DIR.
 function(lego_add_test name)
-  cmake_parse_arguments(T "" "" "SOURCES;LIBS;ARGS" ${ARGN})
-  add_executable(${name} ${name}.cpp ${T_SOURCES})
-  target_link_libraries(${name} PRIVATE lego::lego lego_instances Boost::unit_test_framework ${T_LIBS})
+  cmake_parse_arguments(T "NATIVE" "FROM" "SOURCES;LIBS;ARGS" ${ARGN})
+  if(NOT T_FROM)
+    set(T_FROM ${name})
+  endif()
+  add_executable(${name} ${T_FROM}.cpp ${T_SOURCES})
+  if(T_NATIVE)
+    target_link_libraries(${name} PRIVATE lego::lego Boost::unit_test_framework ${T_LIBS})
+    # -Wno-maybe-uninitialized: GCC 12 false positives inside its own AVX-512 intrinsics (Eigen's and lego's).
+    target_compile_options(${name} PRIVATE -march=native $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
+  else()
+    target_link_libraries(${name} PRIVATE lego::lego lego_instances Boost::unit_test_framework ${T_LIBS})
+  endif()
   # -Wno-array-bounds: GCC 12 false positives inside Eigen's SSE loads of float Vector3.
   target_compile_options(${name} PRIVATE -Wall -Wextra -Wpedantic $<$<CXX_COMPILER_ID:GNU>:-Wno-array-bounds>)
   target_compile_definitions(${name} PRIVATE BOOST_TEST_DYN_LINK
@@ -24,6 +36,16 @@ lego_add_test(test_kinematics_autodiff)
 lego_add_test(test_ik)
 # dynamics/: the double pendulum's textbook torques, power balance and the joint-space inertia.
 lego_add_test(test_dynamics)
+# fk's AVX-512 composition and rnea's AVX2 kernels, which only a build for such a machine compiles:
+# the same two tests, built for this one (the sanitizer pass leaves them out: a sanitizer reads a
+# masked store as a whole vector's).
+include(CheckCXXCompilerFlag)
+check_cxx_compiler_flag(-march=native LEGO_HAVE_MARCH_NATIVE)
+option(LEGO_BUILD_NATIVE_TESTS "Build test_kinematics and test_dynamics again with -march=native" ON)
+if(LEGO_BUILD_NATIVE_TESTS AND LEGO_HAVE_MARCH_NATIVE)
+  lego_add_test(test_kinematics_native NATIVE FROM test_kinematics)
+  lego_add_test(test_dynamics_native NATIVE FROM test_dynamics)
+endif()
 # nn/: finite differences; and PyTorch (tests/torch_reference.py), skipped when configuring found no
 # python3 that imports torch (LEGO_TORCH_PYTHON, top-level CMakeLists.txt).
 lego_add_test(test_nn)

@@ -7,6 +7,7 @@
 #include <boost/test/unit_test.hpp>
 
 #include <cmath>
+#include <string>
 #include <vector>
 
 #include <Eigen/Cholesky>
@@ -186,7 +187,19 @@ BOOST_AUTO_TEST_CASE(rigid_join_and_bad_input) {
   BOOST_CHECK_THROW(dynamics::rnea(model, data, q, Eigen::VectorXd::Zero(3), q, dynamics::standard_gravity(), tau), InvalidArgument);
   Eigen::VectorXd nan = q;
   nan[1] = std::nan("");
-  BOOST_CHECK_THROW(dynamics::rnea(model, data, q, nan, q, dynamics::standard_gravity(), tau), InvalidArgument);
+  // A non-finite velocity or acceleration (found during the forward pass) is named, and tau is left as it was.
+  tau.setConstant(7);
+  const auto message_of = [&](const Eigen::VectorXd& v, const Eigen::VectorXd& a) {
+    try {
+      dynamics::rnea(model, data, q, v, a, dynamics::standard_gravity(), tau);
+    } catch (const InvalidArgument& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  BOOST_TEST(message_of(nan, q) == "rnea: the velocity is not finite");
+  BOOST_TEST(message_of(q, nan) == "rnea: the acceleration is not finite");
+  BOOST_TEST((tau.array() == 7).all());
   BOOST_CHECK_THROW(dynamics::rnea(model, data, nan, q, q, dynamics::standard_gravity(), tau), InvalidArgument);
   Eigen::VectorXd short_tau(3);
   BOOST_CHECK_THROW(dynamics::rnea(model, data, q, q, q, dynamics::standard_gravity(), short_tau), InvalidArgument);

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
-# What the compiled instances (pipeline/protocol.hpp, cmake/instances.cpp) save a program: compiles
+# What the compiled instances (pipeline/protocol.hpp, cmake/instances/) save a program: compiles
 # one file that trains the paper's four models, runs run_experiments and a design_study, once
-# header-only and once with LEGO_COMPILED_INSTANCES, and cmake/instances.cpp itself; g++ -O3
+# header-only and once with LEGO_COMPILED_INSTANCES, and each of cmake/instances/*.cpp; g++ -O3
 # -std=c++17 -c, one compile at a time. Prints a Markdown table of wall seconds (docs/benchmarks.md).
 #   tools/instances_cost.sh                 (from anywhere)
 set -euo pipefail
@@ -32,6 +32,8 @@ echo "| translation unit | seconds |"
 echo "|---|---:|"
 echo "| header-only (the templates instantiated here) | $(seconds "$tmp/program.cpp") |"
 echo "| with \`LEGO_COMPILED_INSTANCES\` | $(seconds "$tmp/program.cpp" -DLEGO_COMPILED_INSTANCES) |"
-echo "| \`cmake/instances.cpp\` (once per build) | $(seconds "$root/cmake/instances.cpp") |"
+for f in "$root"/cmake/instances/*.cpp; do
+  echo "| \`cmake/instances/$(basename "$f")\` (once per build) | $(seconds "$f") |"
+done
 echo
 echo "$("$cxx" --version | head -1); $(date -u '+%Y-%m-%d %H:%M') UTC; load average $(cut -d' ' -f1 /proc/loadavg) at the end."

@@ -171,3 +171,11 @@ DecodedDesignTpl<typename D::Scalar> decode_screw(const Eigen::MatrixBase<D>& x)
 }
 
 }  // namespace lego::design
+
+// Compiled once (cmake/instances/) for programs built with LEGO_COMPILED_INSTANCES (pipeline/protocol.hpp).
+#define LEGO_DECODE_INSTANCES(prefix) prefix template design::DecodedDesignTpl<double> design::build_upper_body(const design::BodySlotsTpl<double>&);
+#ifdef LEGO_COMPILED_INSTANCES
+namespace lego {
+LEGO_DECODE_INSTANCES(extern)
+}  // namespace lego
+#endif

@@ -12,7 +12,10 @@
 // applied without forming the 6 × 6 matrix: Newton and Euler at the centre of mass, F = m ä_c and
 // N_c = I_c α + ω × I_c ω, passed on at the origin as (N_c + c × F, F). Massless bodies pass their
 // children's forces through. No friction, damping, armature or joint limits.
+#include <cmath>
 #include <cstddef>
+#include <limits>
+#include <string>
 #include <type_traits>
 #ifdef __AVX2__
 #include <immintrin.h>
@@ -58,6 +61,10 @@ inline Eigen::Vector4d columns_times(const Eigen::Vector4d& m0, const Eigen::Vec
 }
 #endif
 
+[[noreturn]] [[gnu::cold, gnu::noinline]] inline void throw_not_finite(const char* what) {
+  throw InvalidArgument(std::string("rnea: ") + what + " is not finite");
+}
+
 template <class S, class D>
 void check_joint_vector(const kinematics::ModelTpl<S>& model, const Eigen::MatrixBase<D>& x, const char* who, const char* what) {
   if (x.size() != model.num_joints())
@@ -66,7 +73,8 @@ void check_joint_vector(const kinematics::ModelTpl<S>& model, const Eigen::Matri
   if (!x.allFinite()) throw InvalidArgument(std::string(who) + ": " + what + " is not finite");
 }
 
-// rnea after fk(q), without the checks. Every vector is a padded 4-vector (w = 0), as fk's motions:
+// rnea after fk(q), without the size checks (the finiteness of v and a is tested on the way, before
+// tau is written). Every vector is a padded 4-vector (w = 0), as fk's motions:
 // a cross product or an axpy is then one SIMD operation or two. A body's force is formed at its
 // centre of mass c: F = m ä_c with ä_c = a + α × c + ω × v_c and v_c = v + ω × c its point's
 // velocity and acceleration, N_c = I_c α + ω × I_c ω; passed on at the origin as (N_c + c × F, F).
@@ -80,6 +88,7 @@ void rnea_unchecked(const kinematics::ModelTpl<S>& model, kinematics::DataTpl<S>
   Body base;  // the fixed base: at rest, accelerating upwards by −g (gravity without a force per body)
   base.omega = base.velocity = base.alpha = Column::Zero();
   base.acceleration << -gravity, S(0);
+  int non_finite = 0;  // counted on the way: a separate pass over v and a would cost as much as a joint
   for (const int j : order) {
     const kinematics::JointTpl<S>& joint = model.joint(j);
     const kinematics::detail::PaddedMotion<S>& g = data.scratch.padded_motion[std::size_t(j)];
@@ -96,6 +105,8 @@ void rnea_unchecked(const kinematics::ModelTpl<S>& model, kinematics::DataTpl<S>
       b.screw_v = axis;
     }
     const S qd = S(v[j]), qdd = S(a[j]);
+    non_finite += !(std::abs(value_of(v[j])) <= std::numeric_limits<real_t<typename Dv::Scalar>>::max()) +
+                  !(std::abs(value_of(a[j])) <= std::numeric_limits<real_t<typename Da::Scalar>>::max());
     const Column m_omega = qd * b.screw_omega, m_v = qd * b.screw_v;  // S_j q̇
     b.omega = parent.omega + m_omega;
     b.velocity = parent.velocity + m_v;
@@ -119,13 +130,27 @@ void rnea_unchecked(const kinematics::ModelTpl<S>& model, kinematics::DataTpl<S>
     b.force = body.mass * (b.acceleration + cross4(b.alpha, c) + cross4(b.omega, v_c));
     b.moment = columns_times(i0, i1, i2, b.alpha) + cross4(b.omega, columns_times(i0, i1, i2, b.omega)) + cross4(c, b.force);
   }
-  for (auto it = order.rbegin(); it != order.rend(); ++it) {
-    const Body& b = bodies[*it];
-    tau[*it] = typename Dt::Scalar((b.screw_omega.cwiseProduct(b.moment) + b.screw_v.cwiseProduct(b.force)).sum());  // S_jᵀ F_j
-    const int p = model.joint(*it).parent;
+  if (non_finite) throw_not_finite(v.allFinite() ? "the acceleration" : "the velocity");
+  // Children before parents, by index (a parent's is lower). Along a chain (j's parent is j − 1, the
+  // next one done) the subtree's force stays in registers; at a branch it is added into the parent's
+  // body, a memory round trip that would otherwise serialise every step of the pass.
+  const auto& screws = model.screws();
+  Column carry_moment = Column::Zero(), carry_force = Column::Zero();
+  for (int j = model.num_joints() - 1; j >= 0; --j) {
+    Body& b = bodies[j];
+    const Column moment = b.moment + carry_moment, force = b.force + carry_force;
+    tau[j] = typename Dt::Scalar((b.screw_omega.cwiseProduct(moment) + b.screw_v.cwiseProduct(force)).sum());  // S_jᵀ F_j
+    const int p = screws[std::size_t(j)].parent;
+    if (p == j - 1) {
+      carry_moment = moment;
+      carry_force = force;
+      continue;
+    }
+    carry_moment.setZero();
+    carry_force.setZero();
     if (p >= 0) {
-      bodies[p].moment += b.moment;
-      bodies[p].force += b.force;
+      bodies[p].moment += moment;
+      bodies[p].force += force;
     }
   }
 }
@@ -143,12 +168,14 @@ void rnea(const kinematics::ModelTpl<S>& model, kinematics::DataTpl<S>& data, co
           const Eigen::MatrixBase<Dt>& tau_out) {
   auto& tau = const_cast<Eigen::MatrixBase<Dt>&>(tau_out);
   kinematics::detail::check_data(model, data, "rnea");
-  detail::check_joint_vector(model, v, "rnea", "the velocity");
-  detail::check_joint_vector(model, a, "rnea", "the acceleration");
+  if (v.size() != model.num_joints()) detail::check_joint_vector(model, v, "rnea", "the velocity");
+  if (a.size() != model.num_joints()) detail::check_joint_vector(model, a, "rnea", "the acceleration");
   if (tau.size() != model.num_joints()) detail::check_joint_vector(model, tau, "rnea", "tau_out");
   if (!gravity.allFinite()) throw InvalidArgument("rnea: gravity is not finite");
   kinematics::detail::fk_joints(model, data, q);
   if (!model.has_inertias()) {
+    detail::check_joint_vector(model, v, "rnea", "the velocity");
+    detail::check_joint_vector(model, a, "rnea", "the acceleration");
     tau.setZero();
     return;
   }

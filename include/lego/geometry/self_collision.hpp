@@ -275,3 +275,11 @@ std::vector<BodyCapsuleTpl<S>> link_capsules(const kinematics::ModelTpl<S>& mode
 }
 
 }  // namespace lego::geometry
+
+// Compiled once (cmake/instances/) for programs built with LEGO_COMPILED_INSTANCES (pipeline/protocol.hpp).
+#define LEGO_SELF_COLLISION_INSTANCES(prefix) prefix template class geometry::CollisionModelTpl<double>;
+#ifdef LEGO_COMPILED_INSTANCES
+namespace lego {
+LEGO_SELF_COLLISION_INSTANCES(extern)
+}  // namespace lego
+#endif

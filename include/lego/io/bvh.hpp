@@ -463,3 +463,11 @@ BvhMotionTpl<Scalar> load_bvh(const std::string& path) {
 }
 
 }  // namespace lego::io
+
+// Compiled once (cmake/instances/) for programs built with LEGO_COMPILED_INSTANCES (pipeline/protocol.hpp).
+#define LEGO_BVH_INSTANCES(prefix) prefix template class io::detail::BvhParser<double>;
+#ifdef LEGO_COMPILED_INSTANCES
+namespace lego {
+LEGO_BVH_INSTANCES(extern)
+}  // namespace lego
+#endif

@@ -905,3 +905,12 @@ RobotTpl<Scalar> parse_mjcf(std::string_view text, const std::string& path) {
 }
 
 }  // namespace lego::io
+
+// Compiled once (cmake/instances/) for programs built with LEGO_COMPILED_INSTANCES (pipeline/protocol.hpp): the
+// readers are among the largest functions of any program that loads a robot.
+#define LEGO_MJCF_INSTANCES(prefix) prefix template class io::mjcf::detail::Reader<double>;
+#ifdef LEGO_COMPILED_INSTANCES
+namespace lego {
+LEGO_MJCF_INSTANCES(extern)
+}  // namespace lego
+#endif

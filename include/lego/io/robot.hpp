@@ -279,3 +279,11 @@ class RobotBuilderTpl {
 using RobotBuilder = RobotBuilderTpl<double>;
 
 }  // namespace lego::io
+
+// Compiled once (cmake/instances/) for programs built with LEGO_COMPILED_INSTANCES (pipeline/protocol.hpp).
+#define LEGO_ROBOT_BUILDER_INSTANCES(prefix) prefix template class io::RobotBuilderTpl<double>;
+#ifdef LEGO_COMPILED_INSTANCES
+namespace lego {
+LEGO_ROBOT_BUILDER_INSTANCES(extern)
+}  // namespace lego
+#endif

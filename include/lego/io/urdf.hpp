@@ -317,3 +317,11 @@ RobotTpl<Scalar> parse_urdf(std::string_view text, const std::string& file = "<m
 }
 
 }  // namespace lego::io
+
+// Compiled once (cmake/instances/) for programs built with LEGO_COMPILED_INSTANCES (pipeline/protocol.hpp).
+#define LEGO_URDF_INSTANCES(prefix) prefix template io::RobotTpl<double> io::urdf::detail::read<double>(const io::xml::Document&);
+#ifdef LEGO_COMPILED_INSTANCES
+namespace lego {
+LEGO_URDF_INSTANCES(extern)
+}  // namespace lego
+#endif

@@ -153,3 +153,11 @@ void check_frame_index(const ModelTpl<S>& model, int f, const char* who) {
 using Data = DataTpl<double>;
 
 }  // namespace lego::kinematics
+
+// Compiled once (cmake/instances/) for programs built with LEGO_COMPILED_INSTANCES (pipeline/protocol.hpp).
+#define LEGO_DATA_INSTANCES(prefix) prefix template struct kinematics::DataTpl<double>;
+#ifdef LEGO_COMPILED_INSTANCES
+namespace lego {
+LEGO_DATA_INSTANCES(extern)
+}  // namespace lego
+#endif

@@ -6,6 +6,11 @@
 #include <cmath>
 #include <limits>
 #include <string>
+#include <type_traits>
+#if defined(__AVX512F__) && defined(__AVX512VL__)
+#include <immintrin.h>
+#define LEGO_FK_AVX512 1
+#endif
 
 #include "lego/core/sincos.hpp"
 #include "lego/kinematics/data.hpp"
@@ -14,9 +19,10 @@ namespace lego::kinematics {
 
 namespace detail {
 // Rotation about the unit axis u by the angle whose sine and cosine are s and c:
-// c I + s [u] + (1 - c) u uᵀ.
+// c I + s [u] + (1 - c) u uᵀ. Always inlined: returned through memory, as GCC leaves it in a large
+// translation unit (a whole pipeline's), it cost fk a quarter of its time.
 template <class S>
-Matrix3<S> rotation_about(const Vector3<S>& u, const S& s, const S& c) {
+[[gnu::always_inline]] inline Matrix3<S> rotation_about(const Vector3<S>& u, const S& s, const S& c) {
   const S k = S(1) - c;
   Matrix3<S> R;
   R << c + k * u.x() * u.x(), k * u.x() * u.y() - s * u.z(), k * u.x() * u.z() + s * u.y(),
@@ -72,6 +78,36 @@ void space_jacobian_unchecked(const ModelTpl<S>& model, const DataTpl<S>& data, 
 }  // namespace detail
 
 namespace detail {
+#ifdef LEGO_FK_AVX512
+// g = G · exp([S] θ) for a double model with AVX-512, two of g's padded columns an instruction:
+// E's columns and t are formed as vectors from the joint's WideScrew (no scalar 3 × 3), then
+// [g.c0 | g.c1] and [g.c2 | g.p] are G's columns (each in both halves) times in-lane broadcasts of
+// them, and [axis | anchor] likewise. G is 16 doubles (c0, c1, c2, p); the world axis and anchor
+// go to axis_out and anchor_out (3 doubles each).
+inline void compose_wide(const WideScrew& W, const double* G, double c, double s, double k, double* g, double* axis_out,
+                         double* anchor_out) {
+  alignas(64) static constexpr double identity_01[8] = {1, 0, 0, 0, 0, 1, 0, 0}, identity_2[8] = {0, 0, 1, 0, 0, 0, 0, 0};
+  const __m512d G0 = _mm512_broadcast_f64x4(_mm256_loadu_pd(G)), G1 = _mm512_broadcast_f64x4(_mm256_loadu_pd(G + 4)),
+                G2 = _mm512_broadcast_f64x4(_mm256_loadu_pd(G + 8)),
+                P = _mm512_maskz_broadcast_f64x4(0xF0, _mm256_loadu_pd(G + 12));  // [0 | G.p]
+  const __m512d C = _mm512_set1_pd(c), Sn = _mm512_set1_pd(s), K = _mm512_set1_pd(k);
+  const __m512d Z1 = _mm512_fmadd_pd(K, _mm512_load_pd(W.b1), _mm512_fmadd_pd(Sn, _mm512_load_pd(W.a1), _mm512_mul_pd(C, _mm512_load_pd(identity_01))));
+  const __m512d Z2 = _mm512_fmadd_pd(K, _mm512_load_pd(W.b2), _mm512_fmadd_pd(Sn, _mm512_load_pd(W.a2), _mm512_mul_pd(C, _mm512_load_pd(identity_2))));
+  const auto times_G = [&](__m512d Z) {  // G's rotation times the two 3-vectors of Z
+    __m512d r = _mm512_mul_pd(G0, _mm512_permutex_pd(Z, 0x00));
+    r = _mm512_fmadd_pd(G1, _mm512_permutex_pd(Z, 0x55), r);
+    return _mm512_fmadd_pd(G2, _mm512_permutex_pd(Z, 0xAA), r);
+  };
+  _mm512_storeu_pd(g, times_G(Z1));
+  _mm512_storeu_pd(g + 8, _mm512_add_pd(times_G(Z2), P));
+  __m512d x = _mm512_mul_pd(G0, _mm512_load_pd(W.px));
+  x = _mm512_fmadd_pd(G1, _mm512_load_pd(W.py), x);
+  x = _mm512_add_pd(_mm512_fmadd_pd(G2, _mm512_load_pd(W.pz), x), P);
+  _mm256_mask_storeu_pd(axis_out, 0x7, _mm512_castpd512_pd256(x));
+  _mm256_mask_storeu_pd(anchor_out, 0x7, _mm512_extractf64x4_pd(x, 1));
+}
+#endif
+
 // fk without the frames: every joint's world motion, axis and anchor (what inverse dynamics needs).
 template <class S, class D>
 void fk_joints(const ModelTpl<S>& model, DataTpl<S>& data, const Eigen::MatrixBase<D>& q) {
@@ -94,6 +130,20 @@ void fk_joints(const ModelTpl<S>& model, DataTpl<S>& data, const Eigen::MatrixBa
   using Motion = detail::PaddedMotion<S>;
   using Column = typename Motion::Column;
   auto& motion = scratch.padded_motion;
+#ifdef LEGO_FK_AVX512
+  if constexpr (std::is_same_v<S, double>) {
+    static_assert(sizeof(Motion) == 16 * sizeof(double), "compose_wide reads a motion as 16 doubles");
+    alignas(64) static constexpr double identity[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 0};
+    for (const int j : model.level_order()) {
+      const ScrewConstants<S>& J = screws[std::size_t(j)];
+      const bool revolute = J.type == JointType::revolute;
+      const double c = revolute ? scratch.cos_theta[j] : 1.0, s = revolute ? scratch.sin_theta[j] : scratch.theta[j];
+      compose_wide(model.wide_screws()[std::size_t(j)], J.parent < 0 ? identity : motion[std::size_t(J.parent)].c0.data(), c, s,
+                   revolute ? 1.0 - c : 0.0, motion[std::size_t(j)].c0.data(), &data.axis(0, j), &data.anchor(0, j));
+    }
+    return;
+  }
+#endif
   for (const int j : model.level_order()) {
     operand_t<S, detail::ScrewConstants<S>> J = screws[std::size_t(j)];
     // g_j = g_parent · exp([S_j] θ) with S_j the joint's reference screw, exp = (E, t). (Composing on
@@ -217,3 +267,12 @@ void frame_space_jacobian(const ModelTpl<S>& model, const DataTpl<S>& data, int 
 }
 
 }  // namespace lego::kinematics
+
+// Compiled once (cmake/instances/) for programs built with LEGO_COMPILED_INSTANCES (pipeline/protocol.hpp): fk of
+// a configuration vector, the joint pass of every IK iteration.
+#define LEGO_FK_INSTANCES(prefix) prefix template void kinematics::detail::fk_joints(const kinematics::ModelTpl<double>&, kinematics::DataTpl<double>&, const Eigen::MatrixBase<Eigen::VectorXd>&);
+#ifdef LEGO_COMPILED_INSTANCES
+namespace lego {
+LEGO_FK_INSTANCES(extern)
+}  // namespace lego
+#endif

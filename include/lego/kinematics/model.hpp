@@ -11,6 +11,7 @@
 #include <cmath>
 #include <limits>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -82,6 +83,41 @@ struct ScrewConstants {
   int parent;
   JointType type;
 };
+
+// The same constants laid out for fk's AVX-512 composition of double models (fk.hpp), two padded
+// 4-vectors a row: exp([S] θ)'s rotation columns and translation are c·I + s·[a]× + k·a aᵀ and
+// −s·u − k·w with (c, s, k) = (cos θ, sin θ, 1 − cos θ) for a revolute joint; (1, θ, 0) with A2 = [0 | a]
+// gives a prismatic joint's (I, θ a). Kept for every double model, whatever the instruction set, so
+// that the Model's layout is the same in every translation unit.
+struct alignas(64) WideScrew {
+  double a1[8], b1[8];  // [a × e0 | a × e1], [a0 a | a1 a]: columns 0 and 1 of E are c·I1 + s·a1 + k·b1
+  double a2[8], b2[8];  // [a × e2 | −u], [a2 a | −w]: column 2 of E and t are c·I2 + s·a2 + k·b2
+  double px[8], py[8], pz[8];  // [a_x, ×4 | q_x, ×4] …: the world axis and anchor are G's columns times them
+
+  WideScrew(JointType type, const Vector3<double>& a, const Vector3<double>& q, const Vector3<double>& u,
+            const Vector3<double>& w) {
+    const auto put = [](double* row, const Vector3<double>& lo, const Vector3<double>& hi) {
+      for (int i = 0; i < 3; ++i) row[i] = lo[i], row[4 + i] = hi[i];
+      row[3] = row[7] = 0;
+    };
+    const Vector3<double> zero = Vector3<double>::Zero();
+    if (type == JointType::revolute) {
+      put(a1, Vector3<double>(0, a.z(), -a.y()), Vector3<double>(-a.z(), 0, a.x()));
+      put(b1, a.x() * a, a.y() * a);
+      put(a2, Vector3<double>(a.y(), -a.x(), 0), -u);
+      put(b2, a.z() * a, -w);
+    } else {
+      put(a1, zero, zero);
+      put(b1, zero, zero);
+      put(a2, zero, a);
+      put(b2, zero, zero);
+    }
+    put(px, Vector3<double>::Constant(a.x()), Vector3<double>::Constant(q.x()));
+    put(py, Vector3<double>::Constant(a.y()), Vector3<double>::Constant(q.y()));
+    put(pz, Vector3<double>::Constant(a.z()), Vector3<double>::Constant(q.z()));
+    px[3] = py[3] = pz[3] = px[7] = py[7] = pz[7] = 0;
+  }
+};
 }  // namespace detail
 
 template <class Scalar>
@@ -123,6 +159,7 @@ class ModelTpl {
       path_offset_.push_back(int(path_.size()));
       const Vector3<Scalar> u = J.axis.cross(J.anchor);
       screws_.push_back({J.axis, J.anchor, u, J.axis.cross(u), J.reference, J.parent, J.type});
+      if constexpr (std::is_same_v<Scalar, double>) wide_screws_.emplace_back(J.type, J.axis, J.anchor, u, screws_.back().w);
     }
     // Joints by depth in the tree (ties in index order): still parents first, and the joints of one
     // depth on different branches (the two arms) come one after the other, so forward kinematics can
@@ -181,6 +218,8 @@ class ModelTpl {
   const std::vector<int>& level_order() const { return level_order_; }
   // Precomputed per-joint constants of forward kinematics, in joint order.
   const std::vector<detail::ScrewConstants<Scalar>>& screws() const { return screws_; }
+  // The same for fk's AVX-512 composition (double models only; empty otherwise).
+  const std::vector<detail::WideScrew>& wide_screws() const { return wide_screws_; }
 
   // Index of the joint / frame called `name`, or -1.
   int find_joint(const std::string& name) const { return find(joints_, name); }
@@ -219,6 +258,7 @@ class ModelTpl {
   std::vector<Inertia> inertias_;
   std::vector<int> path_, path_offset_{0}, level_order_;
   std::vector<detail::ScrewConstants<Scalar>> screws_;
+  std::vector<detail::WideScrew> wide_screws_;
   // The sizes, kept (not recomputed from the vectors) as the cheap operands of every call's checks.
   int num_joints_ = 0, num_frames_ = 0;
 };
@@ -229,3 +269,12 @@ using Inertia = InertiaTpl<double>;
 using Model = ModelTpl<double>;
 
 }  // namespace lego::kinematics
+
+// Compiled once (cmake/instances/) for programs built with LEGO_COMPILED_INSTANCES (pipeline/protocol.hpp): every
+// program of the project makes models.
+#define LEGO_MODEL_INSTANCES(prefix) prefix template class kinematics::ModelTpl<double>;
+#ifdef LEGO_COMPILED_INSTANCES
+namespace lego {
+LEGO_MODEL_INSTANCES(extern)
+}  // namespace lego
+#endif

@@ -255,7 +255,7 @@ DesignStudyTpl<S> design_study(const LatentModelsTpl<S>& models, const std::vect
 
 }  // namespace lego::pipeline
 
-// Compiled in cmake/instances.cpp for programs built with LEGO_COMPILED_INSTANCES (pipeline/protocol.hpp).
+// Compiled in cmake/instances/ for programs built with LEGO_COMPILED_INSTANCES (pipeline/protocol.hpp).
 #define LEGO_DESIGN_STUDY_INSTANCES(prefix) \
   prefix template pipeline::DesignStudyTpl<double> pipeline::design_study(                                             \
       const pipeline::LatentModelsTpl<double>&, const std::vector<retarget::HumanMotionTpl<double>>&,                    \

@@ -302,7 +302,7 @@ VectorX<S> best_point(const std::vector<CellTpl<S>>& cells, Method m, const std:
 
 }  // namespace lego::pipeline
 
-// Compiled in cmake/instances.cpp for programs built with LEGO_COMPILED_INSTANCES (pipeline/protocol.hpp).
+// Compiled in cmake/instances/ for programs built with LEGO_COMPILED_INSTANCES (pipeline/protocol.hpp).
 #define LEGO_EXPERIMENTS_INSTANCES(prefix) \
   prefix template std::vector<pipeline::CellTpl<double>> pipeline::run_experiments(                                   \
       const pipeline::LatentModelsTpl<double>&, const std::vector<pipeline::Method>&,                                    \

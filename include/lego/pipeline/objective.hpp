@@ -274,7 +274,7 @@ ObjectiveValueTpl<S> objective(const Eigen::MatrixBase<D>& x, const std::vector<
 
 }  // namespace lego::pipeline
 
-// Compiled in cmake/instances.cpp for programs built with LEGO_COMPILED_INSTANCES (pipeline/protocol.hpp).
+// Compiled in cmake/instances/ for programs built with LEGO_COMPILED_INSTANCES (pipeline/protocol.hpp).
 #define LEGO_OBJECTIVE_INSTANCES(prefix) \
   prefix template pipeline::ObjectiveValueTpl<double> pipeline::detail::objective(                                      \
       const kinematics::ModelTpl<double>&, int, const retarget::HumanMotionTpl<double>*, std::size_t,                     \

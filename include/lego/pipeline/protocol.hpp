@@ -22,12 +22,13 @@ template <int In, int Latent> using PaperAutoencoder = PaperAutoencoderTpl<doubl
 
 }  // namespace lego::pipeline
 
-// Compiled instances. The pipeline's costliest templates to compile are declared, in double, as
-// LEGO_<NAME>_INSTANCES(prefix) at the end of their headers (here the training of the paper's three
-// shapes, 120 → 2, 120 → 3, 105 → 2, whatever expression is trained on; retarget, objective,
-// run_experiments, design_study): `extern` in a program built with LEGO_COMPILED_INSTANCES, which takes
-// them from one translation unit instead (cmake/instances.cpp: the lego_instances library of this
-// project's build); nothing otherwise, so the library stays header-only.
+// Compiled instances. The templates costliest to compile, or compiled by most programs, are declared
+// in double as LEGO_<NAME>_INSTANCES(prefix) at the end of their headers (here the training of the
+// paper's three shapes, 120 → 2, 120 → 3, 105 → 2, whatever expression is trained on; elsewhere
+// models, fk, the readers, decoding, curation, retargeting, the objective, experiments, design
+// studies): `extern` in a program built with LEGO_COMPILED_INSTANCES, which takes them from the
+// lego_instances library of this project's build instead (cmake/instances/); nothing otherwise, so the
+// library stays header-only.
 #define LEGO_TRAINING_INSTANCE(prefix, In, Latent)                                                                     \
   prefix template nn::TrainHistoryTpl<double> nn::detail::train_columns(pipeline::PaperAutoencoderTpl<double, In, Latent>&, \
                                                                         const Eigen::Matrix<double, In, Eigen::Dynamic>&,   \

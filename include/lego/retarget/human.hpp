@@ -289,3 +289,11 @@ HumanMotionTpl<S> load_human_motion(const std::string& path, const HumanOptionsT
 }
 
 }  // namespace lego::retarget
+
+// Compiled once (cmake/instances/) for programs built with LEGO_COMPILED_INSTANCES (pipeline/protocol.hpp).
+#define LEGO_HUMAN_INSTANCES(prefix) prefix template retarget::HumanMotionTpl<double> retarget::human_motion(const io::BvhMotionTpl<double>&, const retarget::HumanOptionsTpl<double>&);
+#ifdef LEGO_COMPILED_INSTANCES
+namespace lego {
+LEGO_HUMAN_INSTANCES(extern)
+}  // namespace lego
+#endif

@@ -239,7 +239,7 @@ RetargetResultTpl<S> concatenate(const std::vector<RetargetResultTpl<S>>& parts)
 
 }  // namespace lego::retarget
 
-// Compiled in cmake/instances.cpp for programs built with LEGO_COMPILED_INSTANCES (pipeline/protocol.hpp).
+// Compiled in cmake/instances/ for programs built with LEGO_COMPILED_INSTANCES (pipeline/protocol.hpp).
 #define LEGO_RETARGET_INSTANCES(prefix) \
   prefix template void retarget::retarget(const kinematics::ModelTpl<double>&, retarget::RetargetWorkspaceTpl<double>&,   \
                                           const retarget::HumanMotionTpl<double>&, retarget::RetargetResultTpl<double>&, \

@@ -165,3 +165,11 @@ CuratedRobotTpl<S> resolve(const Curation& curation, io::RobotTpl<S> robot) {
 }
 
 }  // namespace lego::design
+
+// Compiled once (cmake/instances/) for programs built with LEGO_COMPILED_INSTANCES (pipeline/protocol.hpp).
+#define LEGO_CURATED_ROBOT_INSTANCES(prefix) prefix template design::CuratedRobotTpl<double> design::resolve(const design::Curation&, io::RobotTpl<double>);
+#ifdef LEGO_COMPILED_INSTANCES
+namespace lego {
+LEGO_CURATED_ROBOT_INSTANCES(extern)
+}  // namespace lego
+#endif

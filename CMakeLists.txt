@@ -80,11 +80,11 @@ endif()
 # The most often compiled templates (models, fk, the readers) and the pipeline's costliest (training,
 # retargeting, the objective, experiments, design studies; pipeline/protocol.hpp), compiled once for
 # this build's own tests, examples and Python module (LEGO_COMPILED_INSTANCES) rather than in each of
-# their translation units, in four files that compile side by side. The library stays header-only for
+# their translation units, in files that compile side by side. The library stays header-only for
 # everyone else; the benchmarks and native tests (-march=native) instantiate their own.
 if(LEGO_BUILD_TESTS OR LEGO_BUILD_EXAMPLES OR LEGO_BUILD_PYTHON)
   add_library(lego_instances STATIC cmake/instances/kinematics.cpp cmake/instances/design.cpp
-    cmake/instances/training.cpp cmake/instances/pipeline.cpp)
+    cmake/instances/training.cpp cmake/instances/pipeline.cpp cmake/instances/report.cpp)
   target_link_libraries(lego_instances PUBLIC lego::lego)
   target_compile_definitions(lego_instances INTERFACE LEGO_COMPILED_INSTANCES)
   set_target_properties(lego_instances PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -491,3 +491,11 @@ inline std::array<bool, 14> group_agreement(const Curation& a, const Curation& b
 }
 
 }  // namespace lego::design
+
+// Compiled once (cmake/instances/) for programs built with LEGO_COMPILED_INSTANCES (pipeline/protocol.hpp).
+#define LEGO_AUTO_CURATE_INSTANCES(prefix) prefix template design::Curation design::propose_curation(const io::RobotTpl<double>&, const std::string&, const std::string&, const Eigen::Vector3d&);
+#ifdef LEGO_COMPILED_INSTANCES
+namespace lego {
+LEGO_AUTO_CURATE_INSTANCES(extern)
+}  // namespace lego
+#endif

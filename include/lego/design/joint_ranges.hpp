@@ -185,3 +185,11 @@ JointRangesTpl<S> load_joint_ranges(const std::string& path) {
 }
 
 }  // namespace lego::design
+
+// Compiled once (cmake/instances/) for programs built with LEGO_COMPILED_INSTANCES (pipeline/protocol.hpp).
+#define LEGO_JOINT_RANGES_INSTANCES(prefix) prefix template design::JointRangesTpl<double> design::parse_joint_ranges<double>(std::string_view, const std::string&);
+#ifdef LEGO_COMPILED_INSTANCES
+namespace lego {
+LEGO_JOINT_RANGES_INSTANCES(extern)
+}  // namespace lego
+#endif

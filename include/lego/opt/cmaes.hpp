@@ -172,3 +172,11 @@ SearchResultTpl<Scalar> minimize_cmaes(F&& f, const BoxTpl<Scalar>& box, const C
 }
 
 }  // namespace lego::opt
+
+// Compiled once (cmake/instances/) for programs built with LEGO_COMPILED_INSTANCES (pipeline/protocol.hpp).
+#define LEGO_CMAES_INSTANCES(prefix) prefix template class opt::CmaEsTpl<double>;
+#ifdef LEGO_COMPILED_INSTANCES
+namespace lego {
+LEGO_CMAES_INSTANCES(extern)
+}  // namespace lego
+#endif

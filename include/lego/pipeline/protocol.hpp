@@ -26,9 +26,9 @@ template <int In, int Latent> using PaperAutoencoder = PaperAutoencoderTpl<doubl
 // in double as LEGO_<NAME>_INSTANCES(prefix) at the end of their headers (here the training of the
 // paper's three shapes, 120 → 2, 120 → 3, 105 → 2, whatever expression is trained on; elsewhere
 // models, fk, the readers, decoding, curation, retargeting, the objective, experiments, design
-// studies): `extern` in a program built with LEGO_COMPILED_INSTANCES, which takes them from the
-// lego_instances library of this project's build instead (cmake/instances/); nothing otherwise, so the
-// library stays header-only.
+// studies, CMA-ES and the report writers): `extern` in a program built with LEGO_COMPILED_INSTANCES,
+// which takes them from the lego_instances library of this project's build instead (cmake/instances/);
+// nothing otherwise, so the library stays header-only.
 #define LEGO_TRAINING_INSTANCE(prefix, In, Latent)                                                                     \
   prefix template nn::TrainHistoryTpl<double> nn::detail::train_columns(pipeline::PaperAutoencoderTpl<double, In, Latent>&, \
                                                                         const Eigen::Matrix<double, In, Eigen::Dynamic>&,   \

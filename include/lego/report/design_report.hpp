@@ -149,3 +149,11 @@ std::string design_report_md(const DesignReportTpl<S>& r) {
 }
 
 }  // namespace lego::report
+
+// Compiled once (cmake/instances/) for programs built with LEGO_COMPILED_INSTANCES (pipeline/protocol.hpp).
+#define LEGO_DESIGN_REPORT_INSTANCES(prefix) prefix template std::string report::evaluations_csv(const pipeline::DesignStudyTpl<double>&, const std::vector<std::string>&); prefix template std::string report::design_report_md(const report::DesignReportTpl<double>&);
+#ifdef LEGO_COMPILED_INSTANCES
+namespace lego {
+LEGO_DESIGN_REPORT_INSTANCES(extern)
+}  // namespace lego
+#endif

@@ -291,3 +291,11 @@ std::string design_urdf(const kinematics::ModelTpl<S>& model, const std::string&
 }
 
 }  // namespace lego::report
+
+// Compiled once (cmake/instances/) for programs built with LEGO_COMPILED_INSTANCES (pipeline/protocol.hpp).
+#define LEGO_DESIGN_URDF_INSTANCES(prefix) prefix template std::string report::design_urdf(const kinematics::ModelTpl<double>&, const std::string&, double, const design::LinkVolumeOptionsTpl<double>&);
+#ifdef LEGO_COMPILED_INSTANCES
+namespace lego {
+LEGO_DESIGN_URDF_INSTANCES(extern)
+}  // namespace lego
+#endif

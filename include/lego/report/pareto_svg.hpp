@@ -191,3 +191,11 @@ std::string pareto_svg(const Eigen::MatrixBase<Derived>& points, const std::vect
 }
 
 }  // namespace lego::report
+
+// Compiled once (cmake/instances/) for programs built with LEGO_COMPILED_INSTANCES (pipeline/protocol.hpp).
+#define LEGO_PARETO_SVG_INSTANCES(prefix) prefix template std::string report::pareto_svg(const Eigen::MatrixBase<Eigen::MatrixXd>&, const std::vector<std::string>&, int, int, Eigen::Index, const std::string&);
+#ifdef LEGO_COMPILED_INSTANCES
+namespace lego {
+LEGO_PARETO_SVG_INSTANCES(extern)
+}  // namespace lego
+#endif

@@ -317,3 +317,11 @@ std::string viewer_html(const kinematics::ModelTpl<S>& model, const retarget::Hu
 }
 
 }  // namespace lego::report
+
+// Compiled once (cmake/instances/) for programs built with LEGO_COMPILED_INSTANCES (pipeline/protocol.hpp).
+#define LEGO_VIEWER_HTML_INSTANCES(prefix) prefix template std::string report::viewer_html(const kinematics::ModelTpl<double>&, const retarget::HumanMotionTpl<double>&, const retarget::RetargetResultTpl<double>&, const std::string&, const report::ViewerOptions&);
+#ifdef LEGO_COMPILED_INSTANCES
+namespace lego {
+LEGO_VIEWER_HTML_INSTANCES(extern)
+}  // namespace lego
+#endif

@@ -32,7 +32,12 @@ lego_add_test(test_core)
 lego_add_test(test_parallel)  # core/parallel.hpp: one deterministic parallel map, exceptions carried back
 lego_add_test(test_lie)
 lego_add_test(test_kinematics)
-lego_add_test(test_kinematics_autodiff)
+# Forward kinematics and its Jacobians through Eigen's AutoDiffScalar: the same templates test_kinematics
+# runs in double, so the sanitizer pass leaves this one out (a sixth of its build).
+option(LEGO_BUILD_AUTODIFF_TESTS "Build test_kinematics_autodiff" ON)
+if(LEGO_BUILD_AUTODIFF_TESTS)
+  lego_add_test(test_kinematics_autodiff)
+endif()
 lego_add_test(test_ik)
 # dynamics/: the double pendulum's textbook torques, power balance and the joint-space inertia.
 lego_add_test(test_dynamics)

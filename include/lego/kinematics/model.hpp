@@ -94,28 +94,29 @@ struct alignas(64) WideScrew {
   double a2[8], b2[8];  // [a × e2 | −u], [a2 a | −w]: column 2 of E and t are c·I2 + s·a2 + k·b2
   double px[8], py[8], pz[8];  // [a_x, ×4 | q_x, ×4] …: the world axis and anchor are G's columns times them
 
-  WideScrew(JointType type, const Vector3<double>& a, const Vector3<double>& q, const Vector3<double>& u,
-            const Vector3<double>& w) {
-    const auto put = [](double* row, const Vector3<double>& lo, const Vector3<double>& hi) {
-      for (int i = 0; i < 3; ++i) row[i] = lo[i], row[4 + i] = hi[i];
+  // A template, so that a program that never builds a model does not compile it (nor the Eigen
+  // expressions in it) when including the header.
+  template <class V>
+  WideScrew(JointType type, const V& a, const V& q, const V& u, const V& w) {
+    const auto put = [](double* row, double x0, double x1, double x2, double y0, double y1, double y2) {
+      row[0] = x0, row[1] = x1, row[2] = x2, row[4] = y0, row[5] = y1, row[6] = y2;
       row[3] = row[7] = 0;
     };
-    const Vector3<double> zero = Vector3<double>::Zero();
+    const double ax = a[0], ay = a[1], az = a[2];
     if (type == JointType::revolute) {
-      put(a1, Vector3<double>(0, a.z(), -a.y()), Vector3<double>(-a.z(), 0, a.x()));
-      put(b1, a.x() * a, a.y() * a);
-      put(a2, Vector3<double>(a.y(), -a.x(), 0), -u);
-      put(b2, a.z() * a, -w);
+      put(a1, 0, az, -ay, -az, 0, ax);
+      put(b1, ax * ax, ax * ay, ax * az, ay * ax, ay * ay, ay * az);
+      put(a2, ay, -ax, 0, -u[0], -u[1], -u[2]);
+      put(b2, az * ax, az * ay, az * az, -w[0], -w[1], -w[2]);
     } else {
-      put(a1, zero, zero);
-      put(b1, zero, zero);
-      put(a2, zero, a);
-      put(b2, zero, zero);
+      put(a1, 0, 0, 0, 0, 0, 0);
+      put(b1, 0, 0, 0, 0, 0, 0);
+      put(a2, 0, 0, 0, ax, ay, az);
+      put(b2, 0, 0, 0, 0, 0, 0);
     }
-    put(px, Vector3<double>::Constant(a.x()), Vector3<double>::Constant(q.x()));
-    put(py, Vector3<double>::Constant(a.y()), Vector3<double>::Constant(q.y()));
-    put(pz, Vector3<double>::Constant(a.z()), Vector3<double>::Constant(q.z()));
-    px[3] = py[3] = pz[3] = px[7] = py[7] = pz[7] = 0;
+    put(px, ax, ax, ax, q[0], q[0], q[0]);
+    put(py, ay, ay, ay, q[1], q[1], q[1]);
+    put(pz, az, az, az, q[2], q[2], q[2]);
   }
 };
 }  // namespace detail
